@@ -70,11 +70,61 @@ class RefereeConfig(StrictModel):
     stop_time_s: float = Field(0.5, gt=0)
 
 
+class NoisyPerceptionConfig(StrictModel):
+    """The ``noisy`` perception's error model (``robosoccer.perception.noisy``)."""
+
+    distance_noise_base_m: float = Field(0.02, ge=0)
+    distance_noise_fraction: float = Field(0.05, ge=0, description="extra distance error per metre of range")
+    angle_noise_deg: float = Field(2.0, ge=0)
+    drop_base: float = Field(0.05, ge=0, le=1)
+    drop_per_m: float = Field(0.05, ge=0)
+    drop_max: float = Field(0.5, ge=0, le=1)
+    max_range_m: float = Field(6.0, gt=0)
+
+
+class CameraPerceptionConfig(StrictModel):
+    width_px: int = Field(160, ge=16, le=640)
+    height_px: int = Field(120, ge=12, le=480)
+
+
+class PerceptionConfig(StrictModel):
+    """What the keeper sees of the ball (``robosoccer.perception.keeper_view``)."""
+
+    mode: Literal["truth", "noisy", "camera"] = "truth"
+    sample_hz: int = Field(30, ge=1, le=240, description="ball sightings per second; divides control_hz")
+    track_baseline_s: float = Field(
+        0.2, gt=0, le=2.0, description="time between the two sightings the ball's path is estimated from"
+    )
+    noisy: NoisyPerceptionConfig = NoisyPerceptionConfig()
+    camera: CameraPerceptionConfig = CameraPerceptionConfig()
+
+
+class ShotConfig(StrictModel):
+    """Shots the ``launcher`` plays instead of the striker (``robosoccer.rules.shots``).
+
+    A shot starts at the penalty mark plus an offset, rolls on the ground towards a point on the goal
+    line (``target_y_m`` across it: the posts' inner edges are at +-0.75 m, so wider targets miss),
+    at ``speed_mps``. The defaults are moderate shots, the speed of our scripted full-power kick
+    (about 1.6 m/s once rolling) and below.
+    """
+
+    start_x_m: Range = Range.of(-0.2, 0.2)
+    start_y_m: Range = Range.of(-0.3, 0.3)
+    target_y_m: Range = Range.of(-0.95, 0.95)
+    speed_mps: Range = Range.of(0.8, 1.8)
+
+
 class PenaltyEnvConfig(StrictModel):
     """Settings of the penalty duel env (``robosoccer.penalty_v0``)."""
 
     action_mode: Literal["joint", "skill"] = "joint"
     kick_controller: Literal["scripted"] = "scripted"  # the striker's kick in skill mode
+    shooter: Literal["striker", "launcher"] = Field(
+        "striker", description="who shoots: the striker robot, or a launcher that rolls the ball (keeper drills)"
+    )
+    reward_profile: Literal["sparse", "fossel2010"] = "sparse"
+    perception: PerceptionConfig = PerceptionConfig()
+    shots: ShotConfig = ShotConfig()
     control_hz: int = Field(60, ge=1, le=240, description="agent decisions per second; divides 240")
     max_cycles: int = Field(900, ge=1, description="control steps before a timeout (900 = 15 s at 60 Hz)")
     start: StartConfig = StartConfig()
@@ -85,6 +135,10 @@ class PenaltyEnvConfig(StrictModel):
     def _divides_physics_rate(self) -> PenaltyEnvConfig:
         if 240 % self.control_hz:
             raise ValueError(f"control_hz must divide the 240 Hz physics rate, got {self.control_hz}")
+        if self.control_hz % self.perception.sample_hz:
+            raise ValueError(
+                f"perception.sample_hz ({self.perception.sample_hz}) must divide control_hz ({self.control_hz})"
+            )
         return self
 
 

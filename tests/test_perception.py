@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from robosoccer.config import ConfigError, NoisyPerceptionConfig, validate
 from robosoccer.perception.ball_track import Sighting, track
 from robosoccer.perception.camera import HeadCamera, find_ball
 from robosoccer.perception.noisy import NoiseModel
@@ -47,14 +48,15 @@ def test_noise_grows_with_distance_and_frames_drop():
         seen = [model.sight(0.0, distance, 0.2, rng) for _ in range(4000)]
         kept = [s for s in seen if s is not None]
         drop = 1 - len(kept) / len(seen)
-        expected_drop = model.drop_base + model.drop_per_m * distance
+        settings = model.settings
+        expected_drop = settings.drop_base + settings.drop_per_m * distance
         assert drop == pytest.approx(expected_drop, abs=0.03)
         errors = np.array([s.distance_m - distance for s in kept])
-        sigma = model.distance_noise_base_m + model.distance_noise_fraction * distance
+        sigma = settings.distance_noise_base_m + settings.distance_noise_fraction * distance
         assert abs(errors.mean()) < 0.1 * sigma + 0.005 and errors.std() == pytest.approx(sigma, rel=0.1)
     assert model.sight(0.0, 7.0, 0.0, rng) is None  # out of range
-    with pytest.raises(ValueError, match="angle_noise_rad must be >= 0"):
-        NoiseModel(angle_noise_rad=-1.0)
+    with pytest.raises(ConfigError, match="angle_noise_deg"):
+        validate(NoisyPerceptionConfig, {"angle_noise_deg": -1.0})
 
 
 def test_blob_detector_finds_only_the_ball():

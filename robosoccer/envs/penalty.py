@@ -12,8 +12,19 @@ raise ``InvalidActionError`` before anything reaches PyBullet.
 One env step is one control step (``control_hz``, 60 by default): the targets are held for
 240 / control_hz physics steps, and the referee checks the ball after every one of them.
 Observations: see ``robosoccer.envs.penalty_obs.OBSERVATION_FIELDS``; the global ``state()``:
-``STATE_FIELDS``. Rewards: sparse and zero-sum at the end (striker +1 and keeper -1 for a goal, the
-reverse for any other outcome, a timeout included); ``infos[agent]["reward_terms"]`` sums to the reward.
+``STATE_FIELDS``. The keeper sees the ball through ``config.perception`` (``truth``, ``noisy`` or
+``camera``, see ``robosoccer.perception.keeper_view``): with ``noisy`` and ``camera`` its observation's
+ball fields hold the perceived ball, and ``infos["keeper_0"]["ball"]`` always holds the estimate (speed,
+direction, impact point on the goal line from two sightings, seed 001 eq. 1-5).
+
+Rewards (``config.reward_profile``): ``sparse``, zero-sum at the end (striker +1 and keeper -1 for a
+goal, the reverse for any other outcome, a timeout included); ``fossel2010``, the keeper gets 100 for no
+goal while standing, 75 for no goal while lying, -10 for a goal (the striker stays sparse).
+``infos[agent]["reward_terms"]`` sums to the reward.
+
+Shooter (``config.shooter``): ``striker`` (the robot kicks) or ``launcher`` (the ball is rolled at the
+reset along a shot from ``reset(options={"shot": {...}})`` or drawn from ``config.shots``; see
+``robosoccer.envs.starts``), for keeper drills with common random numbers.
 """
 
 from __future__ import annotations
@@ -25,14 +36,17 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from robosoccer.config import PenaltyEnvConfig, Range, validate
+from robosoccer.config import PenaltyEnvConfig, validate
 from robosoccer.envs import penalty_obs, skill_mode
 from robosoccer.envs.render import render_rgb
-from robosoccer.rules.referee import GOAL, TIMEOUT, Referee
-from robosoccer.sim.field import PENALTY_MARK_X_M
+from robosoccer.envs.starts import draw_start, end_rewards
+from robosoccer.perception.keeper_view import KeeperPerception
+from robosoccer.rules.referee import TIMEOUT, Referee
+from robosoccer.rules.shots import Shot
+from robosoccer.sim.field import BALL_RADIUS_M
 from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, action_to_pose
-from robosoccer.sim.scene import KEEPER, STRIKER, PenaltyScene, StartPose
-from robosoccer.sim.skills.base import posture
+from robosoccer.sim.scene import KEEPER, STRIKER, PenaltyScene
+from robosoccer.sim.skills.base import STANDING, posture
 from robosoccer.sim.world import PHYSICS_HZ
 
 AGENTS = (STRIKER, KEEPER)
@@ -89,6 +103,11 @@ class PenaltyEnv(ParallelEnv):
                 self.scene.robots[STRIKER], self.control_dt_s, config.kick_controller
             )
         self.referee = Referee(self.scene.field.goal, config.referee)
+        keeper = self.scene.robots[KEEPER]
+        self.perception = KeeperPerception(config.perception, self.scene.client, keeper, self.scene.ball.body_id)
+        self.sample_every = config.control_hz // config.perception.sample_hz
+        self.launcher = config.shooter == "launcher"
+        self.shot: Shot | None = None
         self.rng = np.random.default_rng()
         self.cycles = 0
         self.outcome: str | None = None
@@ -110,8 +129,14 @@ class PenaltyEnv(ParallelEnv):
     def reset(self, seed: int | None = None, options: dict | None = None):
         if seed is not None:
             self.rng = np.random.default_rng(seed)
-        self.scene.reset(*self._draw_start())
+        start = draw_start(self.rng, self.config, self.scene.field.goal.line_x_m, options)
+        self.scene.reset(start.ball_xy, start.robots)
+        if start.shot is not None:
+            self.scene.ball.reset((*start.ball_xy, BALL_RADIUS_M), (*start.ball_velocity_xy, 0.0))
+        self.shot = start.shot
         self.referee.reset()
+        self.perception.reset()
+        self.perception.sample(0.0, self.rng)
         self.agents = list(AGENTS)
         self.cycles = 0
         self.outcome = None
@@ -119,29 +144,10 @@ class PenaltyEnv(ParallelEnv):
             self.keeper_skills.reset(STAND_POSE_ARRAY)
             self.set_piece.reset(STAND_POSE_ARRAY)
         self._accelerometer = {a: self.scene.robots[a].imu_acceleration(self.control_dt_s) for a in AGENTS}
+        self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
         observations = {a: self._observe(a) for a in self.agents}
         infos = {a: self._info(a, 0.0) for a in self.agents}
         return observations, infos
-
-    def _draw(self, r: Range) -> float:
-        return float(self.rng.uniform(r.low, r.high))
-
-    def _draw_start(self) -> tuple[tuple[float, float], dict[str, StartPose]]:
-        s = self.config.start
-        ball_x = PENALTY_MARK_X_M + self._draw(s.ball_x_m)
-        ball_y = self._draw(s.ball_y_m)
-        # The striker faces -x (towards the goal); its left is world -y.
-        striker = StartPose(
-            ball_x + self._draw(s.striker_behind_m),
-            ball_y + self._draw(s.striker_ball_left_m),
-            np.pi + self._draw(s.striker_yaw_rad),
-        )
-        keeper = StartPose(
-            self.scene.field.goal.line_x_m + self._draw(s.keeper_forward_m),
-            self._draw(s.keeper_y_m),
-            self._draw(s.keeper_yaw_rad),
-        )
-        return (ball_x, ball_y), {STRIKER: striker, KEEPER: keeper}
 
     def step(self, actions: dict[str, Any]):
         if not self.agents:
@@ -151,10 +157,14 @@ class PenaltyEnv(ParallelEnv):
             targets = {a: self._joint_targets(a, actions[a]) for a in self.agents}
         else:
             targets = self._skill_targets(actions)
+        if self.launcher:
+            targets[STRIKER] = STAND_POSE_ARRAY  # the striker stands aside; its action was only checked
         for agent, target in targets.items():
             self.scene.robots[agent].set_targets(target)
         outcome = self._simulate_control_step()
         self.cycles += 1
+        if self.cycles % self.sample_every == 0:
+            self.perception.sample(self.scene.time_s, self.rng)
         for agent in AGENTS:
             self._accelerometer[agent] = self.scene.robots[agent].imu_acceleration(self.control_dt_s)
         timed_out = outcome is None and self.cycles >= self.max_cycles
@@ -232,33 +242,44 @@ class PenaltyEnv(ParallelEnv):
         # Validate both before either starts a motion, so a bad action changes nothing.
         keeper_index = self._discrete_index(KEEPER, actions[KEEPER])
         setup = self._float_array(STRIKER, actions[STRIKER])
-        ball_xy = self.scene.ball.position()[:2]
-        return {KEEPER: self.keeper_skills.act(keeper_index), STRIKER: self.set_piece.act(setup, ball_xy)}
+        targets = {KEEPER: self.keeper_skills.act(keeper_index)}
+        if not self.launcher:
+            targets[STRIKER] = self.set_piece.act(setup, self.scene.ball.position()[:2])
+        return targets
 
     def _rewards(self, outcome: str | None) -> dict[str, float]:
         if outcome is None:
-            return {a: 0.0 for a in self.agents}
-        striker_reward = 1.0 if outcome == GOAL else -1.0
-        return {STRIKER: striker_reward, KEEPER: -striker_reward}
+            self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
+        else:
+            standing = posture(self.scene.robots[KEEPER]) == STANDING
+            self._reward_terms = end_rewards(self.config.reward_profile, outcome, standing)
+        return {a: float(sum(self._reward_terms[a].values())) for a in self.agents}
 
     def _time_left(self) -> float:
         return max(0.0, 1.0 - self.cycles / self.max_cycles)
 
     def _observe(self, agent: str) -> np.ndarray:
-        return penalty_obs.observe(
+        observation = penalty_obs.observe(
             self.scene, agent, OPPONENT[agent], self._accelerometer[agent], self._time_left()
         )
+        if agent == KEEPER and self.config.perception.mode != "truth":
+            penalty_obs.put_perceived_ball(self.scene, observation, self.perception.estimate(self.scene.time_s))
+        return observation
 
     def _info(self, agent: str, reward: float) -> dict[str, Any]:
         robot = self.scene.robots[agent]
         info: dict[str, Any] = {
             "outcome": self.outcome,
-            "reward_terms": {"outcome": reward},
+            "reward_terms": self._reward_terms[agent],
             "fallen": robot.is_fallen(),
             "time_s": self.scene.time_s,
         }
         if self.action_mode == "skill":
             info.update(self._skill_info(agent))
+        if agent == KEEPER:
+            info["ball"] = self.perception.estimate(self.scene.time_s).as_info()
+        elif self.shot is not None:
+            info["shot"] = self.shot.as_dict()
         if self.outcome is not None:
             info["touches"] = [(t.who, t.time_s) for t in self.scene.ball.touches]
             info["decided_at_s"] = self.referee.decided_at_s

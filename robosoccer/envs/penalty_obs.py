@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from gymnasium import spaces
 
-from robosoccer.sim.field import GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
+from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
 from robosoccer.sim.nao import ACTUATED_JOINTS, JOINTS, Nao
 from robosoccer.sim.scene import PenaltyScene
 
@@ -179,3 +179,17 @@ def global_state(scene: PenaltyScene, time_left: float) -> np.ndarray:
     parts.append((time_left,))
     state = np.concatenate([np.asarray(p, dtype=np.float32).ravel() for p in parts])
     return np.clip(state, _STATE_LOW, _STATE_HIGH)
+
+
+def put_perceived_ball(scene: PenaltyScene, observation: np.ndarray, estimate) -> None:
+    """Overwrite the ball fields of a keeper's observation with what its perception believes
+    (``robosoccer.perception.keeper_view.BallEstimate``): the last sighting and the two-sample velocity,
+    in the keeper's heading frame, the ball on the ground."""
+    robot = scene.robots["keeper_0"]
+    torso, quaternion = robot.torso_frame()
+    yaw = scene.client.getEulerFromQuaternion(quaternion)[2]
+    position = np.asarray(estimate.position_xy) - np.asarray(torso[:2])
+    place = OBSERVATION_SLICES["ball_position"]
+    observation[place] = (*_to_heading_frame(position, yaw), BALL_RADIUS_M)
+    observation[OBSERVATION_SLICES["ball_velocity"]] = (*_to_heading_frame(np.asarray(estimate.velocity_xy), yaw), 0.0)
+    np.clip(observation, _OBS_LOW, _OBS_HIGH, out=observation)

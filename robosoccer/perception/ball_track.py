@@ -30,20 +30,30 @@ class Sighting:
 @dataclass(frozen=True)
 class BallTrack:
     speed_mps: float
+    velocity_xy: tuple[float, float]
     approaching: bool  # moving towards the keeper's line
     impact_y_m: float | None  # where it crosses the line; None if it moves parallel to it or away
 
 
 def track(first: Sighting, second: Sighting, line_x_m: float = 0.0) -> BallTrack:
     """Speed, direction and impact point from two sightings (eq. 1-5)."""
-    dt = second.time_s - first.time_s
+    return track_points(first.time_s, first.xy, second.time_s, second.xy, line_x_m)
+
+
+def track_points(
+    first_time_s: float, first_xy: tuple[float, float], second_time_s: float, second_xy: tuple[float, float],
+    line_x_m: float = 0.0,
+) -> BallTrack:
+    """The same from two points in any one planar frame (eq. 3-5), the line at x = ``line_x_m``."""
+    dt = second_time_s - first_time_s
     if not dt > 0:
         raise ValueError(f"the second sighting must come later: dt = {dt} s")
-    (x1, y1), (x2, y2) = first.xy, second.xy
+    (x1, y1), (x2, y2) = first_xy, second_xy
     dx, dy = x2 - x1, y2 - y1
     speed = math.hypot(dx, dy) / dt
+    velocity = (dx / dt, dy / dt)
     approaching = (x2 - line_x_m) * dx < 0.0  # the gap to the line shrinks
     if not approaching or abs(dx) < 1e-9:
-        return BallTrack(speed, approaching, None)
+        return BallTrack(speed, velocity, approaching, None)
     slope = dy / dx
-    return BallTrack(speed, approaching, y2 - slope * (x2 - line_x_m))
+    return BallTrack(speed, velocity, approaching, y2 - slope * (x2 - line_x_m))

@@ -47,6 +47,7 @@ CAMERA_BOTTOM = CameraMount("bottom", 0.05071, 0.01774, math.radians(39.7))
 class Blob:
     centroid_px: tuple[float, float]  # (column, row)
     area_px: int
+    on_border: bool = False  # touches the image's edge: the ball is cut off, its size says nothing
 
     @property
     def diameter_px(self) -> float:
@@ -66,7 +67,9 @@ def find_ball(rgb: np.ndarray) -> Blob | None:
     if count < MIN_BLOB_PX:
         return None
     rows, cols = np.nonzero(mask)
-    return Blob((float(cols.mean()), float(rows.mean())), count)
+    height, width = mask.shape
+    on_border = bool(rows.min() == 0 or cols.min() == 0 or rows.max() == height - 1 or cols.max() == width - 1)
+    return Blob((float(cols.mean()), float(rows.mean())), count, on_border)
 
 
 class HeadCamera:
@@ -105,10 +108,11 @@ class HeadCamera:
         return np.asarray(rgba, dtype=np.uint8).reshape(self.height_px, self.width_px, 4)[:, :, :3]
 
     def sight(self, time_s: float) -> Sighting | None:
-        """The ball as the top (else the bottom) camera sees it, or None when neither finds it."""
+        """The ball as the top (else the bottom) camera sees it whole, or None when neither does (a ball
+        cut by the image's edge gives no distance: its blob is smaller than the ball)."""
         for mount in (CAMERA_TOP, CAMERA_BOTTOM):
             blob = find_ball(self.render(mount))
-            if blob is not None:
+            if blob is not None and not blob.on_border:
                 return self._to_sighting(time_s, mount, blob)
         return None
 

@@ -1,0 +1,139 @@
+"""The keeper's view of the ball, chosen by ``PerceptionConfig.mode``: ``truth`` (the simulator's ball),
+``noisy`` (``robosoccer.perception.noisy``) or ``camera`` (``robosoccer.perception.camera``).
+
+Every ``1 / sample_hz`` s the keeper takes a sighting: the ball's distance and bearing from its torso
+(or nothing: a dropped frame, or the ball out of view). Sightings are placed on the field with the
+keeper's own pose (we assume it knows where it stands, as a localised SPL robot does), so the two
+samples of eq. 1-5 stay comparable while the keeper moves. The ball's path comes from the newest
+sighting and the newest one at least ``track_baseline_s`` older (a longer baseline averages noise,
+a shorter one reacts faster); the impact point is where that path crosses the goal line.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from robosoccer.config import PerceptionConfig
+from robosoccer.perception.ball_track import track_points
+from robosoccer.perception.noisy import NoiseModel
+from robosoccer.sim.field import GOAL_LINE_X_M, PENALTY_MARK_X_M
+from robosoccer.sim.nao import Nao
+
+HISTORY_S = 2.0  # sightings older than this are forgotten
+
+
+@dataclass(frozen=True)
+class Seen:
+    time_s: float
+    xy: tuple[float, float]  # field frame
+
+
+@dataclass(frozen=True)
+class BallEstimate:
+    """What the keeper believes about the ball (field frame, metres and seconds)."""
+
+    seen: bool  # the latest sample found the ball
+    age_s: float | None  # time since the last sighting; None if never seen
+    position_xy: tuple[float, float]  # the last sighting (the penalty mark before any)
+    velocity_xy: tuple[float, float]  # from the two sightings; (0, 0) without two
+    speed_mps: float
+    approaching: bool  # moving towards the goal line
+    impact_y_m: float | None  # where it will cross the goal line (field y), if approaching
+    keeper_xy: tuple[float, float]  # the keeper's torso, for keeper-relative quantities
+
+    @property
+    def impact_offset_m(self) -> float | None:
+        """The impact point relative to the keeper (+ to its left, the field's +y)."""
+        return None if self.impact_y_m is None else self.impact_y_m - self.keeper_xy[1]
+
+    def as_info(self) -> dict[str, Any]:
+        """Plain Python numbers (JSON-ready)."""
+
+        def pair(xy: tuple[float, float]) -> tuple[float, float]:
+            return float(xy[0]), float(xy[1])
+
+        def number(value: float | None) -> float | None:
+            return None if value is None else float(value)
+
+        return {
+            "seen": bool(self.seen),
+            "age_s": number(self.age_s),
+            "position_xy": pair(self.position_xy),
+            "velocity_xy": pair(self.velocity_xy),
+            "speed_mps": float(self.speed_mps),
+            "approaching": bool(self.approaching),
+            "impact_y_m": number(self.impact_y_m),
+            "impact_offset_m": number(self.impact_offset_m),
+            "keeper_xy": pair(self.keeper_xy),
+            "distance_to_line_m": float(self.position_xy[0] - GOAL_LINE_X_M),
+        }
+
+
+class KeeperPerception:
+    def __init__(self, settings: PerceptionConfig, client, robot: Nao, ball_body_id: int) -> None:
+        self.settings = settings
+        self.client = client
+        self.robot = robot
+        self.ball_body_id = ball_body_id
+        self.noise = NoiseModel(settings.noisy)
+        self.camera = None
+        if settings.mode == "camera":
+            from robosoccer.perception.camera import HeadCamera  # renders: only loaded when asked for
+
+            self.camera = HeadCamera(client, robot, settings.camera.width_px, settings.camera.height_px)
+        self.history: list[Seen] = []
+        self.last_sample_seen = False
+
+    def reset(self) -> None:
+        self.history = []
+        self.last_sample_seen = False
+
+    def _keeper_pose(self) -> tuple[np.ndarray, float]:
+        torso, quaternion = self.robot.torso_frame()
+        return np.asarray(torso[:2]), self.client.getEulerFromQuaternion(quaternion)[2]
+
+    def _sight(self, time_s: float, rng: np.random.Generator) -> tuple[float, float] | None:
+        """The ball's field position as the keeper sees it now, or None."""
+        keeper_xy, heading = self._keeper_pose()
+        if self.camera is not None:
+            sighting = self.camera.sight(time_s)
+        else:
+            ball = np.asarray(self.client.getBasePositionAndOrientation(self.ball_body_id)[0][:2])
+            if self.settings.mode == "truth":
+                return float(ball[0]), float(ball[1])
+            offset = ball - keeper_xy
+            bearing = math.atan2(offset[1], offset[0]) - heading
+            sighting = self.noise.sight(time_s, float(np.hypot(*offset)), bearing, rng)
+        if sighting is None:
+            return None
+        angle = heading + sighting.angle_rad
+        return (float(keeper_xy[0] + sighting.distance_m * math.cos(angle)),
+                float(keeper_xy[1] + sighting.distance_m * math.sin(angle)))
+
+    def sample(self, time_s: float, rng: np.random.Generator) -> None:
+        """Take one sighting (call every 1 / sample_hz s)."""
+        seen = self._sight(time_s, rng)
+        self.last_sample_seen = seen is not None
+        if seen is not None:
+            self.history.append(Seen(time_s, seen))
+        self.history = [s for s in self.history if time_s - s.time_s <= HISTORY_S]
+
+    def estimate(self, time_s: float) -> BallEstimate:
+        keeper_xy, _ = self._keeper_pose()
+        keeper = (float(keeper_xy[0]), float(keeper_xy[1]))
+        if not self.history:
+            return BallEstimate(False, None, (PENALTY_MARK_X_M, 0.0), (0.0, 0.0), 0.0, False, None, keeper)
+        newest = self.history[-1]
+        older = [s for s in self.history if newest.time_s - s.time_s >= self.settings.track_baseline_s - 1e-9]
+        age = time_s - newest.time_s
+        if not older:
+            return BallEstimate(self.last_sample_seen, age, newest.xy, (0.0, 0.0), 0.0, False, None, keeper)
+        path = track_points(older[-1].time_s, older[-1].xy, newest.time_s, newest.xy, GOAL_LINE_X_M)
+        return BallEstimate(
+            self.last_sample_seen, age, newest.xy, path.velocity_xy, path.speed_mps, path.approaching,
+            path.impact_y_m, keeper,
+        )
