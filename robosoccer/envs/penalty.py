@@ -133,6 +133,8 @@ class PenaltyEnv(ParallelEnv):
         self.scene.reset(start.ball_xy, start.robots)
         if start.shot is not None:
             self.scene.ball.reset((*start.ball_xy, BALL_RADIUS_M), (*start.ball_velocity_xy, 0.0))
+        if self.launcher:
+            self.scene.set_asleep(STRIKER, True)  # it stands aside: no need to simulate it until touched
         self.shot = start.shot
         self.referee.reset()
         self.perception.reset()

@@ -51,6 +51,14 @@ class QTable:
             row = self._values[key] = np.zeros(self.n_actions)
         return row
 
+    def states(self) -> list[State]:
+        """Every state that has a row, in the order they were first read."""
+        return list(self._values)
+
+    def total_value(self) -> float:
+        """The sum of every action value in the table."""
+        return float(sum(row.sum() for row in self._values.values()))
+
     def visits(self, state: Iterable[int]) -> int:
         return self._visits.get(tuple(int(s) for s in state), 0)
 

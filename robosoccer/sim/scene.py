@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pybullet as p
 
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, Field
@@ -56,6 +57,17 @@ class PenaltyScene:
         # step; a collision pass makes them describe the new start, the same in a fresh world.
         self.client.performCollisionDetection()
         self.physics_steps = 0
+
+    def set_asleep(self, name: str, asleep: bool) -> None:
+        """Put a robot at rest to sleep (Bullet's deactivation: not simulated until something touches
+        it), or keep it always awake. An idle robot standing aside costs as much as a moving one
+        otherwise: the solver still works on its 25 motors and its foot contacts."""
+        body = self.robot_ids[name]
+        enable = p.ACTIVATION_STATE_ENABLE_SLEEPING if asleep else p.ACTIVATION_STATE_DISABLE_SLEEPING
+        for link in range(-1, self.client.getNumJoints(body)):
+            self.client.changeDynamics(body, link, activationState=enable)
+        state = p.ACTIVATION_STATE_SLEEP if asleep else p.ACTIVATION_STATE_WAKE_UP
+        self.client.changeDynamics(body, -1, activationState=state)
 
     @property
     def time_s(self) -> float:

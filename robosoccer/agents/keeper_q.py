@@ -1,0 +1,115 @@
+"""``keeper_q``: Fossel 2010's Q-learning keeper (section 3).
+
+At each decision (``infos["keeper_0"]["deciding"]``) it reads its state from what it perceives
+(``infos["keeper_0"]["ball"]`` and ``["posture"]``, see ``robosoccer.learning.discretise``), picks an
+allowed action (``["action_mask"]``) by softmax or epsilon-greedy over its Q-table, and, when
+learning, updates the previous decision's value (eq. 6) with reward 0 and the new state. The episode's
+end gives the terminal update with the env's ``fossel2010`` reward (100 / 75 / -10).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from robosoccer.agents.policy_files import PolicyFileError, read_card, write_card
+from robosoccer.config import ConfigError, QLearnerConfig, validate
+from robosoccer.learning import selection
+from robosoccer.learning.discretise import FosselDiscretiser
+from robosoccer.learning.qtable import QTable, QTableError
+
+N_KEEPER_ACTIONS = 10  # robosoccer.envs.skill_mode.KEEPER_ACTIONS
+STAND_STILL = 0
+
+
+def fossel_state(discretiser: FosselDiscretiser, info: dict[str, Any]) -> tuple[int, int, int, int]:
+    ball = info["ball"]
+    return discretiser.state(
+        info["posture"], ball["distance_to_line_m"], ball["position_xy"][1], ball["speed_mps"],
+        ball["impact_offset_m"] if ball["approaching"] else None,
+    )
+
+
+class QKeeper:
+    name = "keeper_q"
+    action_mode = "skill"
+
+    def __init__(self, settings: QLearnerConfig | None = None, table: QTable | None = None,
+                 learning: bool = False) -> None:
+        self.settings = settings or QLearnerConfig()
+        s = self.settings
+        self.table = table or QTable(N_KEEPER_ACTIONS, s.alpha, s.gamma, s.alpha_schedule)
+        if self.table.n_actions != N_KEEPER_ACTIONS:
+            raise QTableError(f"a keeper Q-table needs {N_KEEPER_ACTIONS} actions, this one has {self.table.n_actions}")
+        self.discretiser = FosselDiscretiser(s.state)
+        self.learning = learning
+        self.rng = np.random.default_rng(0)
+        self._previous: tuple[tuple[int, ...], int] | None = None
+        self.decisions = 0
+        self.card: dict[str, Any] = {}
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self._previous = None
+        self.decisions = 0
+
+    def _select(self, values: np.ndarray, mask: np.ndarray) -> int:
+        s = self.settings
+        if not self.learning:
+            return selection.greedy(values, self.rng, mask)
+        if s.selection == "softmax":
+            return selection.softmax(values, s.tau, self.rng, mask)
+        return selection.epsilon_greedy(values, s.epsilon, self.rng, mask)
+
+    def act(self, observation: np.ndarray, info: dict[str, Any]) -> int:
+        if not info.get("deciding", False):
+            return STAND_STILL  # ignored by the env while a motion runs
+        state = fossel_state(self.discretiser, info)
+        mask = np.asarray(info["action_mask"])
+        if self.learning and self._previous is not None:
+            self.table.q_learning_update(*self._previous, 0.0, state, mask)
+        action = self._select(self.table.values(state), mask)
+        self._previous = (state, action)
+        self.decisions += 1
+        return action
+
+    def end_episode(self, reward: float) -> None:
+        """The terminal update of the last decision with the episode's reward."""
+        if self.learning and self._previous is not None:
+            self.table.q_learning_update(*self._previous, float(reward), None)
+        self._previous = None
+
+    def cumulated_q(self) -> float:
+        """The sum of every value in the table (Fossel's Figure 8)."""
+        return self.table.total_value()
+
+    # --- files ---------------------------------------------------------------------------------------
+    def save(self, path: str | Path, **card: Any) -> None:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.table.save(path)
+        write_card(path, self.name, learner=self.settings.model_dump(mode="json"), **card)
+
+    @classmethod
+    def load(cls, path: str | Path) -> QKeeper:
+        path = Path(path)
+        if not path.exists():
+            raise PolicyFileError(f"{path}: no such Q-table; train one with `robosoccer train keeper`")
+        card = read_card(path, cls.name)
+        try:
+            settings = validate(QLearnerConfig, card.get("learner"), f"{path.with_suffix('.json')}: learner")
+        except ConfigError as error:
+            raise PolicyFileError(str(error)) from None
+        table = QTable.load(path, n_actions=N_KEEPER_ACTIONS)
+        width = {len(s) for s in table.states()}
+        if width not in (set(), {4}):
+            raise PolicyFileError(f"{path}: states of length {sorted(width)}, a keeper state has 4 parts")
+        keeper = cls(settings, table)
+        shape = keeper.discretiser.shape
+        for state in table.states():
+            if any(not 0 <= v < n for v, n in zip(state, shape, strict=True)):
+                raise PolicyFileError(f"{path}: state {state} lies outside the state space {shape}")
+        keeper.card = card
+        return keeper

@@ -1,0 +1,61 @@
+"""Trained policy files and their JSON cards: what a shipped policy is, how it was trained, how it did.
+
+A policy ``NAME`` is two files side by side: the weights (``NAME.npz`` Q-table or
+``NAME.safetensors`` network, neither can carry code) and ``NAME.json``, its card. Both are written
+atomically (a temporary file, then a rename), so a crash never leaves half a file.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+POLICY_DIR = Path(__file__).resolve().parents[2] / "policies"
+CARD_FORMAT = 1
+
+
+class PolicyFileError(ValueError):
+    """A policy file that is missing, damaged or does not fit; the message says what to do."""
+
+
+def write_atomically(path: Path, data: bytes) -> None:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def card_path(weights_path: str | Path) -> Path:
+    return Path(weights_path).with_suffix(".json")
+
+
+def write_card(weights_path: str | Path, policy: str, **fields: Any) -> Path:
+    path = card_path(weights_path)
+    card = {"policy": policy, "card_format": CARD_FORMAT, "weights": Path(weights_path).name, **fields}
+    write_atomically(path, (json.dumps(card, indent=2, sort_keys=False) + "\n").encode())
+    return path
+
+
+def read_card(weights_path: str | Path, policy: str) -> dict[str, Any]:
+    path = card_path(weights_path)
+    try:
+        card = json.loads(Path(path).read_text())
+    except FileNotFoundError:
+        raise PolicyFileError(f"{path}: the policy's card is missing (it is written beside the weights)") from None
+    except (OSError, ValueError) as error:
+        raise PolicyFileError(f"{path}: not a readable policy card ({error})") from None
+    if not isinstance(card, dict) or card.get("policy") != policy:
+        found = card.get("policy") if isinstance(card, dict) else type(card).__name__
+        raise PolicyFileError(f"{path}: a card for policy {found!r}, expected {policy!r}")
+    if card.get("card_format") != CARD_FORMAT:
+        raise PolicyFileError(f"{path}: card format {card.get('card_format')!r}, expected {CARD_FORMAT}")
+    return card

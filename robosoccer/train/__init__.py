@@ -1,0 +1,1 @@
+"""Training loops and experiments (they drive the envs; the algorithms live in ``robosoccer.learning``)."""
