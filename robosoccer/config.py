@@ -249,7 +249,7 @@ class KeeperTrainConfig(StrictModel):
     shot_seed: int = Field(1, ge=0, description="names the list of training shots")
     checkpoint_every: int = Field(50, ge=1, description="episodes between checkpoints")
     max_cycles: int = Field(
-        240, ge=1, description="control steps per shot before a timeout (4 s at 60 Hz): a shot not in by then is kept out"
+        240, ge=1, description="control steps per shot before a timeout (4 s at 60 Hz); not in by then is kept out"
     )
     env: PenaltyEnvConfig = PenaltyEnvConfig(**KEEPER_DRILL)
     q: QLearnerConfig = QLearnerConfig()

@@ -1,0 +1,55 @@
+"""Figures for training runs and experiment reports (matplotlib, offscreen)."""
+
+from __future__ import annotations
+
+import csv
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")  # no display: draw into files
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def moving_average(values: Sequence[float], window: int) -> np.ndarray:
+    """The mean of the last ``window`` values at each point (fewer at the start)."""
+    values = np.asarray(values, dtype=np.float64)
+    if window < 1:
+        raise ValueError(f"window must be at least 1, got {window}")
+    sums = np.cumsum(np.insert(values, 0, 0.0))
+    counts = np.minimum(np.arange(1, len(values) + 1), window)
+    return (sums[1:] - sums[np.maximum(0, np.arange(1, len(values) + 1) - window)]) / counts
+
+
+def save_figure(fig, path: Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp.png")
+    fig.savefig(tmp, dpi=110, bbox_inches="tight")
+    tmp.replace(path)
+    _pyplot().close(fig)
+    return path
+
+
+def learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 50) -> Path:
+    """Goals conceded (cumulative) and the moving average of the keeper's reward per shot."""
+    with Path(csv_path).open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    plt = _pyplot()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6))
+    episodes = [int(r["episode"]) for r in rows]
+    left.plot(episodes, [int(r["goals_so_far"]) for r in rows], color="tab:red")
+    left.set(xlabel="shot", ylabel="goals conceded (cumulative)", title=title)
+    rewards = [float(r["reward"]) for r in rows]
+    right.plot(episodes, moving_average(rewards, window), color="tab:blue")
+    right.set(xlabel="shot", ylabel=f"reward, moving average of {window}", title="Fossel reward (100 / 75 / -10)")
+    for axis in (left, right):
+        axis.grid(alpha=0.3)
+    return save_figure(fig, png_path)
