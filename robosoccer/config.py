@@ -240,7 +240,29 @@ class KeeperRulesConfig(StrictModel):
 KEEPER_DRILL = {"action_mode": "skill", "shooter": "launcher", "reward_profile": "fossel2010"}
 
 
-class KeeperTrainConfig(StrictModel):
+class KeeperDrillModel(StrictModel):
+    """A model with an ``env`` section for keeper drills: it only says what differs from the drill."""
+
+    @model_validator(mode="before")
+    @classmethod
+    def _drill_defaults(cls, data: Any) -> Any:
+        # An env section only says what differs from the keeper drill (perception, say).
+        if isinstance(data, dict) and isinstance(data.get("env"), dict):
+            data = {**data, "env": {**KEEPER_DRILL, **data["env"]}}
+        return data
+
+    @model_validator(mode="after")
+    def _keeper_drill(self) -> KeeperDrillModel:
+        env = self.env
+        if (env.action_mode, env.shooter, env.reward_profile) != ("skill", "launcher", "fossel2010"):
+            raise ValueError(
+                "env must have action_mode 'skill', shooter 'launcher' and reward_profile 'fossel2010' for "
+                f"keeper training, got {env.action_mode!r}, {env.shooter!r}, {env.reward_profile!r}"
+            )
+        return self
+
+
+class KeeperTrainConfig(KeeperDrillModel):
     """``robosoccer train keeper``: one keeper learning from launched shots (configs/keeper_q.yaml)."""
 
     agent: Literal["keeper_q", "keeper_dqn"] = "keeper_q"
@@ -255,20 +277,24 @@ class KeeperTrainConfig(StrictModel):
     q: QLearnerConfig = QLearnerConfig()
     dqn: DQNConfig = DQNConfig()
 
-    @model_validator(mode="before")
-    @classmethod
-    def _drill_defaults(cls, data: Any) -> Any:
-        # An env section only says what differs from the keeper drill (perception, say).
-        if isinstance(data, dict) and isinstance(data.get("env"), dict):
-            data = {**data, "env": {**KEEPER_DRILL, **data["env"]}}
-        return data
 
-    @model_validator(mode="after")
-    def _keeper_drill(self) -> KeeperTrainConfig:
-        env = self.env
-        if (env.action_mode, env.shooter, env.reward_profile) != ("skill", "launcher", "fossel2010"):
-            raise ValueError(
-                "env must have action_mode 'skill', shooter 'launcher' and reward_profile 'fossel2010' for "
-                f"keeper training, got {env.action_mode!r}, {env.shooter!r}, {env.reward_profile!r}"
-            )
-        return self
+class Fossel2010Config(KeeperDrillModel):
+    """``robosoccer experiment fossel2010`` (configs/fossel2010.yaml): the paper's section 5 at our scale.
+
+    (a) epsilon-greedy vs softmax from an empty Q-table over ``compare_shots`` shots (Figures 7, 8);
+    (b) keeper_q trained ``train_episodes`` shots with softmax, keeper_dqn ``dqn_episodes`` shots, and
+    keeper_rules, each then facing the same ``eval_shots`` shots, for every perception (Figure 9).
+    """
+
+    seed: int = Field(2010, ge=0, description="every shot list and env seed derives from it")
+    compare_shots: int = Field(100, ge=1)
+    train_episodes: int = Field(1000, ge=1)
+    dqn_episodes: int = Field(1000, ge=1)
+    eval_shots: int = Field(400, ge=1)
+    eval_chunk: int = Field(50, ge=1, description="shots per parallel evaluation job")
+    perceptions: tuple[Literal["truth", "noisy", "camera"], ...] = ("truth", "noisy")
+    max_cycles: int = Field(240, ge=1)
+    env: PenaltyEnvConfig = PenaltyEnvConfig(**KEEPER_DRILL)
+    q: QLearnerConfig = QLearnerConfig()
+    dqn: DQNConfig = DQNConfig()
+    rules: KeeperRulesConfig = KeeperRulesConfig()
