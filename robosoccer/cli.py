@@ -1,4 +1,4 @@
-"""The command line: ``robosoccer play``.
+"""The command line: ``robosoccer play | train keeper | experiment fossel2010``.
 
 Errors in what the user gave (a bad path, config or name) print one line and exit with status 2.
 """
@@ -43,6 +43,30 @@ def build_parser() -> argparse.ArgumentParser:
                       help=f"keeper policy (default {ROLE_DEFAULTS[KEEPER]})")
     play.add_argument("--config", help="YAML file with the env settings (PenaltyEnvConfig)")
     play.add_argument("--max-cycles", type=_positive_int, help="control steps before a timeout")
+
+    train = commands.add_parser("train", help="train a policy", description="Train a policy from a YAML config.")
+    what = train.add_subparsers(dest="what", required=True, metavar="WHAT")
+    keeper = what.add_parser(
+        "keeper", help="train keeper_q or keeper_dqn on launched shots",
+        description="Train a keeper on launched shots (KeeperTrainConfig). Writes the policy and its card, "
+                    "episodes.csv and learning_curve.png into --out; rerunning resumes there.",
+    )
+    keeper.add_argument("--config", required=True, help="YAML file, e.g. configs/keeper_q.yaml")
+    keeper.add_argument("--out", help="run directory (default runs/<config name>)")
+    keeper.add_argument("--episodes", type=_positive_int, help="override the config's episode count")
+    keeper.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    experiment = commands.add_parser("experiment", help="reproduce a paper's experiments and write a report")
+    which = experiment.add_subparsers(dest="which", required=True, metavar="NAME")
+    fossel = which.add_parser(
+        "fossel2010", help="Q-learning vs hard-coded vs DQN goalkeepers (seed 001)",
+        description="Fossel 2010's experiments: epsilon-greedy vs softmax, then Q-learning vs hard-coded vs DQN "
+                    "on the same evaluation shots. Writes report.md and its figures into --out; resumable.",
+    )
+    fossel.add_argument("--config", default="configs/fossel2010.yaml", help="YAML file (Fossel2010Config)")
+    fossel.add_argument("--out", default="reports/fossel2010", help="output directory (default reports/fossel2010)")
+    fossel.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
+    fossel.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
 
@@ -76,15 +100,51 @@ def _play(args: argparse.Namespace) -> int:
     return 0
 
 
+def _train_keeper(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robosoccer.config import KeeperTrainConfig
+    from robosoccer.train.keeper import train_keeper
+
+    config = load_yaml(args.config, KeeperTrainConfig)
+    if args.episodes:
+        config = config.model_copy(update={"episodes": args.episodes})
+    out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
+    print(f"training {config.agent} for {config.episodes} shots ({config.env.perception.mode} perception) in {out}")
+    summary = train_keeper(config, out, progress=not args.no_progress)
+    print(f"{summary.episodes} shots, {summary.goals} goals conceded; policy {summary.policy_path}, "
+          f"episodes {summary.csv_path}" + (f", curve {summary.curve_path}" if summary.curve_path else ""))
+    return 130 if summary.interrupted else 0
+
+
+def _experiment_fossel2010(args: argparse.Namespace) -> int:
+    from robosoccer.config import Fossel2010Config
+    from robosoccer.train.fossel2010 import run_fossel2010
+
+    config = load_yaml(args.config, Fossel2010Config)
+    command = f"robosoccer experiment fossel2010 --config {args.config} --out {args.out} --workers {args.workers}"
+    report = run_fossel2010(config, args.out, args.workers, progress=not args.no_progress, command=command)
+    print(f"report: {report}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
+    from robosoccer.agents.policy_files import PolicyFileError
     from robosoccer.agents.registry import UnknownPolicyError
+    from robosoccer.learning.qtable import QTableError
     from robosoccer.sim.world import DisplayUnavailableError
+    from robosoccer.train.keeper import RunDirError
 
     args = build_parser().parse_args(argv)
     try:
         if args.command == "play":
             return _play(args)
-    except (ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError) as error:
+        if args.command == "train":
+            return _train_keeper(args)
+        if args.command == "experiment":
+            return _experiment_fossel2010(args)
+    except (ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError, QTableError,
+            RunDirError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader went away (e.g. `| head`): nothing left to say

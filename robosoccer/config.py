@@ -203,6 +203,9 @@ class QLearnerConfig(StrictModel):
     selection: Literal["epsilon_greedy", "epsilon_soft", "softmax"] = "softmax"
     epsilon: float = Field(0.1, ge=0, le=1)
     tau: float = Field(0.5, gt=0)
+    hold_until_state_changes: bool = Field(
+        True, description="stand_still lasts until the discrete state changes (one MDP step), not one 0.25 s hold"
+    )
     state: FosselStateConfig = FosselStateConfig()
 
 
@@ -210,7 +213,8 @@ class DQNConfig(StrictModel):
     """A small network over the keeper's continuous view (``robosoccer.agents.keeper_dqn``)."""
 
     hidden: tuple[int, ...] = (64, 64)
-    gamma: float = Field(0.5, ge=0, le=1)
+    gamma: float = Field(0.98, ge=0, le=1, description="per decision (every 0.25 s while standing still)")
+    n_step: int = Field(8, ge=1, description="decisions an n-step return spans before it bootstraps")
     learning_rate: float = Field(1e-3, gt=0)
     batch_size: int = Field(64, ge=1)
     replay_capacity: int = Field(20000, ge=100)

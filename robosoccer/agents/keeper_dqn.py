@@ -2,9 +2,11 @@
 
 For the paper's point (section 5.2.2) that coarse buckets lose precision: the same decisions, the
 same terminal rewards (scaled by ``reward_scale``), but Q(s, .) comes from an MLP over the unbucketed
-view (``FEATURES``), learned with DQN: a replay buffer of decision-to-decision transitions, a target
-network synced every ``target_sync_updates`` updates, the max over the next state's allowed actions
-only, epsilon-greedy exploration decaying linearly over episodes. Weights are stored as safetensors
+view (``FEATURES``), learned with DQN: a replay buffer of ``n_step`` returns between decisions (with
+rewards only at the end, an n-step return carries the outcome back n decisions at once; decisions less
+than n from the end get the discounted outcome itself), a target network synced every
+``target_sync_updates`` updates, the max over the bootstrap state's allowed actions only,
+epsilon-greedy exploration decaying linearly over episodes. Weights are stored as safetensors
 (no pickle), the run's state (buffer, optimiser) beside them for resuming.
 """
 
@@ -27,8 +29,9 @@ STAND_STILL = 0
 FEATURES = (
     *(f"posture_{i}" for i in range(N_POSTURES)),
     "ball_depth_m", "ball_y_m", "ball_dx_m", "ball_dy_m", "velocity_x_mps", "velocity_y_mps", "speed_mps",
-    "approaching", "impact_offset_m", "has_impact", "seen", "age_s", "keeper_y_m",
+    "approaching", "impact_offset_m", "has_impact", "time_to_keeper_s", "seen", "age_s", "keeper_y_m",
 )
+MAX_TIME_S = 3.0
 
 
 def keeper_features(info: dict[str, Any]) -> np.ndarray:
@@ -41,10 +44,14 @@ def keeper_features(info: dict[str, Any]) -> np.ndarray:
     vx, vy = ball["velocity_xy"]
     impact = ball["impact_offset_m"] if ball["approaching"] and ball["impact_offset_m"] is not None else None
     age = 2.0 if ball["age_s"] is None else min(ball["age_s"], 2.0)
+    # When the ball reaches the keeper's line at its present speed: what a dive's timing depends on.
+    time_to_keeper = MAX_TIME_S
+    if ball["approaching"] and vx < -1e-3:
+        time_to_keeper = float(np.clip((x - kx) / -vx, 0.0, MAX_TIME_S))
     values = (
         ball["distance_to_line_m"] / 2.0, y, (x - kx) / 2.0, y - ky, vx / 2.0, vy / 2.0, ball["speed_mps"] / 2.0,
         float(ball["approaching"]), 0.0 if impact is None else float(np.clip(impact, -2.0, 2.0)),
-        float(impact is not None), float(ball["seen"]), age, ky,
+        float(impact is not None), time_to_keeper / MAX_TIME_S, float(ball["seen"]), age, ky,
     )
     return np.concatenate([posture, np.asarray(values, dtype=np.float32)])
 
@@ -68,23 +75,23 @@ class ReplayBuffer:
         self.rewards = np.zeros(capacity, np.float32)
         self.next_features = np.zeros((capacity, n), np.float32)
         self.next_masks = np.zeros((capacity, N_KEEPER_ACTIONS), np.bool_)
-        self.done = np.zeros(capacity, np.bool_)
+        self.discounts = np.zeros(capacity, np.float32)  # gamma^n before the bootstrap; 0: no bootstrap
         self.size = 0
         self.cursor = 0
 
-    def add(self, features, action, reward, next_features, next_mask, done) -> None:
+    def add(self, features, action, reward, next_features, next_mask, discount) -> None:
         i = self.cursor
         self.features[i], self.actions[i], self.rewards[i] = features, action, reward
-        self.next_features[i], self.next_masks[i], self.done[i] = next_features, next_mask, done
+        self.next_features[i], self.next_masks[i], self.discounts[i] = next_features, next_mask, discount
         self.cursor = (i + 1) % self.capacity
         self.size = min(self.size + 1, self.capacity)
 
     def sample(self, rng: np.random.Generator, batch: int) -> tuple[np.ndarray, ...]:
         index = rng.integers(0, self.size, size=batch)
         return (self.features[index], self.actions[index], self.rewards[index], self.next_features[index],
-                self.next_masks[index], self.done[index])
+                self.next_masks[index], self.discounts[index])
 
-    ARRAYS = ("features", "actions", "rewards", "next_features", "next_masks", "done")
+    ARRAYS = ("features", "actions", "rewards", "next_features", "next_masks", "discounts")
 
 
 class DQNKeeper:
@@ -105,7 +112,7 @@ class DQNKeeper:
         self.updates = 0
         self.episodes = 0
         self.decisions = 0
-        self._previous: tuple[np.ndarray, int] | None = None
+        self._episode: list[tuple[np.ndarray, int, np.ndarray]] = []  # (features, action, mask) per decision
         self.card: dict[str, Any] = {}
 
     def epsilon(self) -> float:
@@ -115,7 +122,7 @@ class DQNKeeper:
 
     def reset(self, rng: np.random.Generator) -> None:
         self.rng = rng
-        self._previous = None
+        self._episode = []
         self.decisions = 0
 
     def q_values(self, features: np.ndarray) -> np.ndarray:
@@ -127,39 +134,44 @@ class DQNKeeper:
             return STAND_STILL
         features = keeper_features(info)
         mask = np.asarray(info["action_mask"], dtype=bool)
-        if self.learning and self._previous is not None:
-            self._remember(0.0, features, mask, done=False)
         values = self.q_values(features)
         if self.learning:
             action = selection.epsilon_greedy(values, self.epsilon(), self.rng, mask)
+            self._episode.append((features, action, mask))
+            self._train()
         else:
             action = selection.greedy(values, self.rng, mask)
-        self._previous = (features, action)
         self.decisions += 1
         return action
 
     def end_episode(self, reward: float) -> None:
-        if self.learning and self._previous is not None:
-            self._remember(float(reward), self._previous[0], np.ones(N_KEEPER_ACTIONS, bool), done=True)
-        self._previous = None
-        if self.learning:
+        """Store the episode's n-step returns (the only reward comes at the end), then learn."""
+        if self.learning and self._episode:
+            s, n, last = self.settings, self.settings.n_step, len(self._episode) - 1
+            for t, (features, action, _) in enumerate(self._episode):
+                if last - t < n:  # the end is within n decisions: the discounted outcome, no bootstrap
+                    self.buffer.add(features, action, reward * s.reward_scale * s.gamma ** (last - t),
+                                    features, np.ones(N_KEEPER_ACTIONS, bool), 0.0)
+                else:
+                    later, _, later_mask = self._episode[t + n]
+                    self.buffer.add(features, action, 0.0, later, later_mask, s.gamma**n)
             self.episodes += 1
+            self._train()
+        self._episode = []
 
-    def _remember(self, reward: float, next_features: np.ndarray, next_mask: np.ndarray, done: bool) -> None:
-        features, action = self._previous
-        self.buffer.add(features, action, reward * self.settings.reward_scale, next_features, next_mask, done)
+    def _train(self) -> None:
         if self.buffer.size >= self.settings.learn_starts:
             for _ in range(self.settings.updates_per_decision):
                 self._update()
 
     def _update(self) -> None:
         s = self.settings
-        features, actions, rewards, next_features, next_masks, done = (
+        features, actions, rewards, next_features, next_masks, discounts = (
             torch.from_numpy(a) for a in self.buffer.sample(self.learn_rng, s.batch_size)
         )
         with torch.no_grad():
             next_values = self.target(next_features).masked_fill(~next_masks, -torch.inf).max(dim=1).values
-            target = rewards + s.gamma * torch.where(done, torch.zeros_like(next_values), next_values)
+            target = rewards + discounts * next_values
         predicted = self.network(features).gather(1, actions[:, None])[:, 0]
         loss = torch.nn.functional.smooth_l1_loss(predicted, target)
         self.optimiser.zero_grad()

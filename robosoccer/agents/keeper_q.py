@@ -5,6 +5,11 @@ At each decision (``infos["keeper_0"]["deciding"]``) it reads its state from wha
 allowed action (``["action_mask"]``) by softmax or epsilon-greedy over its Q-table, and, when
 learning, updates the previous decision's value (eq. 6) with reward 0 and the new state. The episode's
 end gives the terminal update with the env's ``fossel2010`` reward (100 / 75 / -10).
+
+One MDP step (``hold_until_state_changes``, our reading of the paper's Figure 5): standing still lasts
+until the discrete state changes, so "stand still" is a move to the next state, not a self-loop. Taken
+literally, every 0.25 s hold would be a step of its own, and with gamma = 0.5 each wait in an unchanged
+state would halve the value of waiting, pushing the keeper to dive before it knows where the ball goes.
 """
 
 from __future__ import annotations
@@ -68,6 +73,9 @@ class QKeeper:
             return STAND_STILL  # ignored by the env while a motion runs
         state = fossel_state(self.discretiser, info)
         mask = np.asarray(info["action_mask"])
+        if (self.settings.hold_until_state_changes and self._previous is not None
+                and self._previous == (state, STAND_STILL)):
+            return STAND_STILL  # the same MDP step goes on
         if self.learning and self._previous is not None:
             self.table.q_learning_update(*self._previous, 0.0, state, mask)
         action = self._select(self.table.values(state), mask)

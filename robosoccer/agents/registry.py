@@ -31,9 +31,32 @@ def _skill_keeper(env: PenaltyEnv, agent: str) -> Policy:
     return StillKeeper()
 
 
+def _keeper_rules(env: PenaltyEnv, agent: str) -> Policy:
+    from robosoccer.agents.keeper_rules import RulesKeeper
+
+    return RulesKeeper()
+
+
+def _keeper_q(env: PenaltyEnv, agent: str) -> Policy:
+    from robosoccer.agents.keeper_q import QKeeper
+    from robosoccer.agents.policy_files import POLICY_DIR
+
+    return QKeeper.load(POLICY_DIR / "keeper_q.npz")
+
+
+def _keeper_dqn(env: PenaltyEnv, agent: str) -> Policy:
+    from robosoccer.agents.keeper_dqn import DQNKeeper
+    from robosoccer.agents.policy_files import POLICY_DIR
+
+    return DQNKeeper.load(POLICY_DIR / "keeper_dqn.safetensors")
+
+
 POLICIES: dict[str, PolicyEntry] = {
     "striker_scripted": PolicyEntry(_skill_striker, "skill", (STRIKER,), "aims at a random spot, full-power kick"),
     "keeper_still": PolicyEntry(_skill_keeper, "skill", (KEEPER,), "waits, dives to the ball's side, gets up"),
+    "keeper_rules": PolicyEntry(_keeper_rules, "skill", (KEEPER,), "Fossel 2010's hard-coded five-step keeper"),
+    "keeper_q": PolicyEntry(_keeper_q, "skill", (KEEPER,), "Fossel 2010's Q-learning keeper, policies/keeper_q.npz"),
+    "keeper_dqn": PolicyEntry(_keeper_dqn, "skill", (KEEPER,), "a DQN keeper, policies/keeper_dqn.safetensors"),
     "scripted_kick": PolicyEntry(lambda env, agent: ScriptedStriker(env.control_dt_s), "joint", (STRIKER,),
                                  "the kick_left motion as joint targets: a straight left-foot kick"),
     "stand": PolicyEntry(lambda env, agent: StandingPolicy(), "joint", (STRIKER, KEEPER), "holds the ready pose"),

@@ -1,0 +1,11 @@
+# A small budget of the same experiment, for CI and a first look (about a minute on two cores).
+seed: 2010
+compare_shots: 8
+train_episodes: 8
+dqn_episodes: 8
+eval_shots: 12
+eval_chunk: 6
+perceptions: [truth, noisy]
+max_cycles: 240
+dqn:
+  learn_starts: 10

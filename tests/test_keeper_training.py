@@ -1,0 +1,108 @@
+"""Training a keeper and the fossel2010 experiment at small budgets: files, resuming, the report."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from robosoccer.cli import main
+from robosoccer.config import KeeperTrainConfig, validate
+from robosoccer.train.keeper import RunDirError, train_keeper
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def small(agent, episodes, **extra):
+    return validate(KeeperTrainConfig, {"agent": agent, "episodes": episodes, "checkpoint_every": 3,
+                                        "dqn": {"learn_starts": 5}, **extra})
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("agent", ["keeper_q", "keeper_dqn"])
+def test_a_resumed_run_equals_an_uninterrupted_one(tmp_path, agent):
+    train_keeper(small(agent, 7), tmp_path / "whole", progress=False)
+    train_keeper(small(agent, 4), tmp_path / "parts", progress=False)  # stops at 4 ...
+    summary = train_keeper(small(agent, 7), tmp_path / "parts", progress=False)  # ... and goes on to 7
+    assert (tmp_path / "whole" / "episodes.csv").read_text() == (tmp_path / "parts" / "episodes.csv").read_text()
+    assert summary.episodes == 7 and summary.curve_path.exists() and summary.policy_path.exists()
+    card = json.loads(summary.policy_path.with_suffix(".json").read_text())
+    assert card["policy"] == agent and card["episodes"] == 7 and card["seed"] == 0
+    with pytest.raises(RunDirError, match="another config"):
+        train_keeper(small(agent, 7, seed=5), tmp_path / "parts", progress=False)
+
+
+@pytest.mark.slow
+def test_train_keeper_command(tmp_path, capsys):
+    config = tmp_path / "k.yaml"
+    config.write_text("agent: keeper_q\nepisodes: 3\nenv:\n  perception:\n    mode: noisy\n")
+    assert main(["train", "keeper", "--config", str(config), "--out", str(tmp_path / "run"), "--no-progress"]) == 0
+    assert "3 shots" in capsys.readouterr().out
+    with (tmp_path / "run" / "episodes.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert [int(r["episode"]) for r in rows] == [1, 2, 3]
+    assert {r["outcome"] for r in rows} <= {"goal", "save", "wide", "short", "timeout"}
+    assert (tmp_path / "run" / "learning_curve.png").stat().st_size > 5000
+
+
+def test_train_keeper_refuses_a_bad_config_in_one_line(tmp_path, capsys):
+    config = tmp_path / "k.yaml"
+    config.write_text("agent: keeper_x\n")
+    assert main(["train", "keeper", "--config", str(config)]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and "agent" in error
+
+
+@pytest.mark.slow
+def test_sigint_checkpoints_after_the_shot_in_play_and_the_run_resumes(tmp_path):
+    config = tmp_path / "k.yaml"
+    config.write_text("agent: keeper_q\nepisodes: 200\ncheckpoint_every: 100\n")
+    run = tmp_path / "run"
+    command = [sys.executable, "-m", "robosoccer.cli", "train", "keeper", "--config", str(config), "--out", str(run),
+               "--no-progress"]
+    process = subprocess.Popen(command, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    csv_path = run / "episodes.csv"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and (not csv_path.exists() or csv_path.read_text().count("\n") < 4):
+        time.sleep(0.2)
+    process.send_signal(signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130, err
+    progress = json.loads((run / "progress.json").read_text())
+    done = progress["episodes_done"]
+    assert 3 <= done < 200 and csv_path.read_text().count("\n") == done + 1  # header + one row per shot
+    assert "Traceback" not in err
+
+
+@pytest.mark.slow
+def test_the_fossel2010_experiment_at_a_small_budget_writes_its_report(tmp_path):
+    out = tmp_path / "fossel"
+    env = {**os.environ, "PYTHONWARNINGS": "ignore"}
+    command = [sys.executable, "-m", "robosoccer.cli", "experiment", "fossel2010", "--config",
+               str(REPO / "configs" / "fossel2010_small.yaml"), "--out", str(out), "--workers", "2", "--no-progress"]
+    done = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=600, env=env)
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = (out / "report.md").read_text()
+    for heading in ("## (a) epsilon-greedy vs softmax", "## (b) Q-learning vs hard-coded vs DQN", "## Findings",
+                    "## Config", "Seeds:"):
+        assert heading in report
+    for figure in ("fig7_goals.png", "fig8_cumulated_q.png", "fig9_save_rates.png"):
+        assert f"({figure})" in report and (out / figure).stat().st_size > 5000
+    results = json.loads((out / "results.json").read_text())
+    for perception in ("truth", "noisy"):
+        for keeper in ("keeper_rules", "keeper_q", "keeper_dqn"):
+            entry = results["evaluation"][perception][keeper]
+            assert entry["shots"] == 12 and 0.0 <= entry["ci95"][0] <= entry["save_rate"] <= entry["ci95"][1] <= 1
+    assert len(results["compare"]["softmax"]["goals"]) == 8
+    # every keeper faced the same shots
+    rows = [json.loads(p.read_text()) for p in sorted((out / "eval").glob("truth_*.json"))]
+    shots = {tuple((r["shot"], r["target_y_m"]) for r in chunk) for chunk in rows}
+    assert len(shots) == 2  # two chunks of 6, the same for all three keepers
+    # a rerun finds everything on disk and only rewrites the report
+    again = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=120, env=env)
+    assert again.returncode == 0 and "report:" in again.stdout
