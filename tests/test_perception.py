@@ -96,3 +96,21 @@ def test_camera_does_not_see_a_ball_behind_the_keeper(keeper_camera):
     scene, camera = keeper_camera
     scene.ball.reset((-4.7, 0.0, 0.05))
     assert camera.sight(0.0) is None
+
+
+def test_a_ball_cut_by_the_image_edge_is_flagged():
+    image = np.zeros((120, 160, 3), np.uint8)
+    image[:, :] = (34, 140, 46)
+    image[114:120, 60:68] = (230, 105, 12)  # the ball's top half at the bottom edge
+    blob = find_ball(image)
+    assert blob is not None and blob.on_border
+    image[114:120, 60:68] = (34, 140, 46)
+    image[100:108, 60:68] = (230, 105, 12)
+    assert not find_ball(image).on_border
+
+
+def test_camera_sees_a_near_ball_with_the_bottom_camera_not_a_cut_blob(keeper_camera):
+    scene, camera = keeper_camera
+    scene.ball.reset((-3.45, 0.05, 0.05))  # about 0.95 m: cut off at the top camera's lower edge
+    seen = camera.sight(0.0)
+    assert seen is not None and seen.distance_m == pytest.approx(0.95, rel=0.15)

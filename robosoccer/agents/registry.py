@@ -63,7 +63,7 @@ POLICIES: dict[str, PolicyEntry] = {
     "random": PolicyEntry(lambda env, agent: RandomPolicy(env.action_space(agent)), None, (STRIKER, KEEPER),
                           "uniform random actions"),
 }
-ROLE_DEFAULTS = {STRIKER: "striker_scripted", KEEPER: "keeper_still"}
+ROLE_DEFAULTS = {STRIKER: "striker_scripted", KEEPER: "keeper_rules"}
 
 
 class UnknownPolicyError(ValueError):

@@ -277,7 +277,7 @@ class PenaltyEnv(ParallelEnv):
             "time_s": self.scene.time_s,
         }
         if self.action_mode == "skill":
-            info.update(self._skill_info(agent))
+            info.update(self.set_piece.info() if agent == STRIKER else self.keeper_skills.info())
         if agent == KEEPER:
             info["ball"] = self.perception.estimate(self.scene.time_s).as_info()
         elif self.shot is not None:
@@ -286,19 +286,6 @@ class PenaltyEnv(ParallelEnv):
             info["touches"] = [(t.who, t.time_s) for t in self.scene.ball.touches]
             info["decided_at_s"] = self.referee.decided_at_s
         return info
-
-    def _skill_info(self, agent: str) -> dict[str, Any]:
-        if agent == STRIKER:
-            return self.set_piece.info()
-        keeper = self.keeper_skills
-        current = posture(keeper.robot)  # read once: mask and posture come from the same reading
-        return {
-            "deciding": keeper.deciding,
-            "action_mask": skill_mode.action_mask(current),
-            "skill": keeper.last_action,
-            "illegal_action": keeper.illegal,
-            "posture": current,
-        }
 
     def state(self) -> np.ndarray:
         return penalty_obs.global_state(self.scene, self._time_left())

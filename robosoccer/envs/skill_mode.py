@@ -133,6 +133,17 @@ class KeeperSkills:
         return self.targets
 
 
+    def info(self) -> dict[str, Any]:
+        current = posture(self.robot)  # read once: mask and posture come from the same reading
+        return {
+            "deciding": self.deciding,
+            "action_mask": action_mask(current),
+            "skill": self.last_action,
+            "illegal_action": self.illegal,
+            "posture": current,
+        }
+
+
 def aim_target_y(aim: float) -> float:
     """The target's y across the goal mouth for an aim in [-1, 1] (the posts' inner edges at the ends)."""
     return float(aim) * GOAL_INNER_WIDTH_M / 2

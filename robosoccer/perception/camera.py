@@ -7,7 +7,8 @@ above, looking 39.7 degrees down; each 60.97 x 47.64 degrees field of view. We r
 resolution (160 x 120 by default) with PyBullet's TinyRenderer. The top camera is tried first, the
 bottom one when the ball is not in the top image (a ball close to the feet).
 
-Distance: a ball of diameter D that spans d pixels lies at range f D / d along its ray, with the focal
+Distance: a ball of diameter D that spans d pixels lies at range f D / d along its ray (a ball cut by the
+image edge: where the ray meets the plane of the ball's centre, see ``sight``), with the focal
 length f = (W / 2) / tan(HFOV / 2) in pixels; d is the diameter of a disc with the blob's area. The
 bearing is the horizontal angle of the ray through the blob's centroid, relative to the torso heading.
 """
@@ -108,15 +109,22 @@ class HeadCamera:
         return np.asarray(rgba, dtype=np.uint8).reshape(self.height_px, self.width_px, 4)[:, :, :3]
 
     def sight(self, time_s: float) -> Sighting | None:
-        """The ball as the top (else the bottom) camera sees it whole, or None when neither does (a ball
-        cut by the image's edge gives no distance: its blob is smaller than the ball)."""
+        """The ball as the top (else the bottom) camera sees it, or None when neither does.
+
+        A whole blob's size gives the distance (pinhole model); a ball cut by the image's edge has a
+        blob smaller than the ball, so then the ray through the blob's centre is met with the plane
+        the ball's centre moves in (a ball on the ground), as SPL robots do for near balls.
+        """
+        cut: tuple[CameraMount, Blob] | None = None
         for mount in (CAMERA_TOP, CAMERA_BOTTOM):
             blob = find_ball(self.render(mount))
             if blob is not None and not blob.on_border:
                 return self._to_sighting(time_s, mount, blob)
-        return None
+            if blob is not None and (cut is None or blob.area_px > cut[1].area_px):
+                cut = (mount, blob)
+        return None if cut is None else self._to_sighting(time_s, *cut)
 
-    def _to_sighting(self, time_s: float, mount: CameraMount, blob: Blob) -> Sighting:
+    def _to_sighting(self, time_s: float, mount: CameraMount, blob: Blob) -> Sighting | None:
         position, rotation = self._pose(mount)
         column, row = blob.centroid_px
         # Pixel -> ray in the camera frame (forward, left, up), then into the world.
@@ -124,7 +132,12 @@ class HeadCamera:
         up = -(row - (self.height_px - 1) / 2) / self.focal_px
         ray = rotation @ np.array([1.0, left, up])
         ray /= np.linalg.norm(ray)
-        distance_along_ray = self.focal_px * BALL_DIAMETER_M / blob.diameter_px
+        if blob.on_border:
+            if ray[2] > -1e-3:
+                return None  # a cut blob at or above the horizon: no ground point to meet
+            distance_along_ray = (BALL_DIAMETER_M / 2 - position[2]) / ray[2]
+        else:
+            distance_along_ray = self.focal_px * BALL_DIAMETER_M / blob.diameter_px
         ball = position + distance_along_ray * ray
         torso, quaternion = self.robot.torso_frame()
         heading = self.client.getEulerFromQuaternion(quaternion)[2]
