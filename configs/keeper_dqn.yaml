@@ -13,6 +13,7 @@ dqn:
   hidden: [64, 64]
   gamma: 0.5
   learning_rate: 0.001
-  epsilon_start: 0.3
+  epsilon_start: 0.5
   epsilon_end: 0.02
-  epsilon_decay_episodes: 600
+  epsilon_decay_episodes: 400
+  updates_per_decision: 4

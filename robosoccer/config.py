@@ -219,11 +219,11 @@ class DQNConfig(StrictModel):
     batch_size: int = Field(64, ge=1)
     replay_capacity: int = Field(20000, ge=100)
     learn_starts: int = Field(200, ge=1, description="transitions collected before the first update")
-    updates_per_decision: int = Field(2, ge=1)
+    updates_per_decision: int = Field(4, ge=1)
     target_sync_updates: int = Field(250, ge=1)
-    epsilon_start: float = Field(0.3, ge=0, le=1)
+    epsilon_start: float = Field(0.5, ge=0, le=1)
     epsilon_end: float = Field(0.02, ge=0, le=1)
-    epsilon_decay_episodes: int = Field(600, ge=1)
+    epsilon_decay_episodes: int = Field(400, ge=1)
     reward_scale: float = Field(0.01, gt=0, description="rewards are multiplied by this before learning")
 
 
