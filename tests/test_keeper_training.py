@@ -106,3 +106,25 @@ def test_the_fossel2010_experiment_at_a_small_budget_writes_its_report(tmp_path)
     # a rerun finds everything on disk and only rewrites the report
     again = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=120, env=env)
     assert again.returncode == 0 and "report:" in again.stdout
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ('x: !!python/object/apply:os.system ["touch {marker}"]\n', "not valid YAML (line 1"),
+    ("agent: keeper_q\nepisodes: [1\n", "not valid YAML"),
+    ("agent: keeper_q\nq:\n  alpha: 2\n", "q.alpha"),
+    ("agent: keeper_q\nbogus: 1\n", "bogus"),
+])
+def test_bad_and_hostile_configs_are_refused_in_one_line(tmp_path, capsys, text, message):
+    marker = tmp_path / "marker"
+    config = tmp_path / "k.yaml"
+    config.write_text(text.format(marker=marker))
+    assert main(["train", "keeper", "--config", str(config), "--out", str(tmp_path / "run")]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and message in error
+    assert not marker.exists() and not (tmp_path / "run").exists()
+
+
+def test_experiment_refuses_a_bad_worker_count(capsys):
+    with pytest.raises(SystemExit):
+        main(["experiment", "fossel2010", "--workers", "0"])
+    assert "expected a positive integer" in capsys.readouterr().err
