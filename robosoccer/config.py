@@ -277,6 +277,9 @@ class KeeperTrainConfig(KeeperDrillModel):
     seed: int = Field(0, ge=0, description="the learner's exploration and the envs' resets")
     shot_seed: int = Field(1, ge=0, description="names the list of training shots")
     checkpoint_every: int = Field(50, ge=1, description="episodes between checkpoints")
+    validation_shots: int = Field(0, ge=0, description="greedy validation shots per check; 0: the policy is the latest")
+    validation_every: int = Field(100, ge=1, description="episodes between validation checks")
+    validation_shot_seed: int = Field(7, ge=0, description="names the list of validation shots")
     max_cycles: int = Field(
         240, ge=1, description="control steps per shot before a timeout (4 s at 60 Hz); not in by then is kept out"
     )
@@ -299,6 +302,10 @@ class Fossel2010Config(KeeperDrillModel):
     dqn_episodes: int = Field(1000, ge=1)
     eval_shots: int = Field(400, ge=1)
     eval_chunk: int = Field(50, ge=1, description="shots per parallel evaluation job")
+    validation_shots: int = Field(
+        50, ge=0, description="(b): each learner keeps its checkpoint that does best on this many validation shots"
+    )
+    validation_every: int = Field(100, ge=1)
     perceptions: tuple[Literal["truth", "noisy", "camera"], ...] = ("truth", "noisy")
     max_cycles: int = Field(240, ge=1)
     env: PenaltyEnvConfig = PenaltyEnvConfig(**KEEPER_DRILL)

@@ -24,15 +24,23 @@ def small(agent, episodes, **extra):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("agent", ["keeper_q", "keeper_dqn"])
-def test_a_resumed_run_equals_an_uninterrupted_one(tmp_path, agent):
-    train_keeper(small(agent, 7), tmp_path / "whole", progress=False)
-    train_keeper(small(agent, 4), tmp_path / "parts", progress=False)  # stops at 4 ...
-    summary = train_keeper(small(agent, 7), tmp_path / "parts", progress=False)  # ... and goes on to 7
-    assert (tmp_path / "whole" / "episodes.csv").read_text() == (tmp_path / "parts" / "episodes.csv").read_text()
+@pytest.mark.parametrize(("agent", "validation_shots"), [("keeper_q", 0), ("keeper_dqn", 2)])
+def test_a_resumed_run_equals_an_uninterrupted_one(tmp_path, agent, validation_shots):
+    settings = {"validation_shots": validation_shots, "validation_every": 3}
+    train_keeper(small(agent, 7, **settings), tmp_path / "whole", progress=False)
+    train_keeper(small(agent, 6, **settings), tmp_path / "parts", progress=False)  # stops at 6 ...
+    summary = train_keeper(small(agent, 7, **settings), tmp_path / "parts", progress=False)  # ... and goes on to 7
+    for name in ("episodes.csv", "validation.csv") if validation_shots else ("episodes.csv",):
+        assert (tmp_path / "whole" / name).read_text() == (tmp_path / "parts" / name).read_text()
+    if validation_shots:
+        progress = json.loads((tmp_path / "parts" / "progress.json").read_text())
+        assert [v["episode"] for v in progress["validations"]] == [3, 6, 7]
+        card = json.loads(summary.policy_path.with_suffix(".json").read_text())
+        assert card["episodes"] == progress["best_episode"]  # the policy is the best validated checkpoint
     assert summary.episodes == 7 and summary.curve_path.exists() and summary.policy_path.exists()
     card = json.loads(summary.policy_path.with_suffix(".json").read_text())
-    assert card["policy"] == agent and card["episodes"] == 7 and card["seed"] == 0
+    assert card["policy"] == agent and card["seed"] == 0 and card["episodes"] == (7 if not validation_shots
+                                                                                   else card["episodes"])
     with pytest.raises(RunDirError, match="another config"):
         train_keeper(small(agent, 7, seed=5), tmp_path / "parts", progress=False)
 

@@ -5,7 +5,8 @@ same terminal rewards (scaled by ``reward_scale``), but Q(s, .) comes from an ML
 view (``FEATURES``), learned with DQN: a replay buffer of ``n_step`` returns between decisions (with
 rewards only at the end, an n-step return carries the outcome back n decisions at once; decisions less
 than n from the end get the discounted outcome itself), a target network synced every
-``target_sync_updates`` updates, the max over the bootstrap state's allowed actions only,
+``target_sync_updates`` updates and double-DQN targets (the online net picks the bootstrap state's best
+allowed action, the target net values it),
 epsilon-greedy exploration decaying linearly over episodes. Weights are stored as safetensors
 (no pickle), the run's state (buffer, optimiser) beside them for resuming.
 """
@@ -30,6 +31,7 @@ FEATURES = (
     *(f"posture_{i}" for i in range(N_POSTURES)),
     "ball_depth_m", "ball_y_m", "ball_dx_m", "ball_dy_m", "velocity_x_mps", "velocity_y_mps", "speed_mps",
     "approaching", "impact_offset_m", "has_impact", "time_to_keeper_s", "seen", "age_s", "keeper_y_m",
+    "tracked", "elapsed_s",
 )
 MAX_TIME_S = 3.0
 
@@ -52,6 +54,7 @@ def keeper_features(info: dict[str, Any]) -> np.ndarray:
         ball["distance_to_line_m"] / 2.0, y, (x - kx) / 2.0, y - ky, vx / 2.0, vy / 2.0, ball["speed_mps"] / 2.0,
         float(ball["approaching"]), 0.0 if impact is None else float(np.clip(impact, -2.0, 2.0)),
         float(impact is not None), time_to_keeper / MAX_TIME_S, float(ball["seen"]), age, ky,
+        float(ball.get("tracked", False)), min(float(info.get("time_s", 0.0)), 2 * MAX_TIME_S) / MAX_TIME_S,
     )
     return np.concatenate([posture, np.asarray(values, dtype=np.float32)])
 
@@ -169,8 +172,9 @@ class DQNKeeper:
         features, actions, rewards, next_features, next_masks, discounts = (
             torch.from_numpy(a) for a in self.buffer.sample(self.learn_rng, s.batch_size)
         )
-        with torch.no_grad():
-            next_values = self.target(next_features).masked_fill(~next_masks, -torch.inf).max(dim=1).values
+        with torch.no_grad():  # double DQN: the online net picks the bootstrap action, the target net rates it
+            best = self.network(next_features).masked_fill(~next_masks, -torch.inf).argmax(dim=1, keepdim=True)
+            next_values = self.target(next_features).gather(1, best)[:, 0]
             target = rewards + discounts * next_values
         predicted = self.network(features).gather(1, actions[:, None])[:, 0]
         loss = torch.nn.functional.smooth_l1_loss(predicted, target)

@@ -44,6 +44,7 @@ class BallEstimate:
     approaching: bool  # moving towards the goal line
     impact_y_m: float | None  # where it will cross the goal line (field y), if approaching
     keeper_xy: tuple[float, float]  # the keeper's torso, for keeper-relative quantities
+    tracked: bool = False  # two sightings far enough apart: velocity and impact are estimates, not defaults
 
     @property
     def impact_offset_m(self) -> float | None:
@@ -70,6 +71,7 @@ class BallEstimate:
             "impact_offset_m": number(self.impact_offset_m),
             "keeper_xy": pair(self.keeper_xy),
             "distance_to_line_m": float(self.position_xy[0] - GOAL_LINE_X_M),
+            "tracked": bool(self.tracked),
         }
 
 
@@ -135,5 +137,5 @@ class KeeperPerception:
         path = track_points(older[-1].time_s, older[-1].xy, newest.time_s, newest.xy, GOAL_LINE_X_M)
         return BallEstimate(
             self.last_sample_seen, age, newest.xy, path.velocity_xy, path.speed_mps, path.approaching,
-            path.impact_y_m, keeper,
+            path.impact_y_m, keeper, tracked=True,
         )

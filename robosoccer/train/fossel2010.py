@@ -1,12 +1,13 @@
 """``robosoccer experiment fossel2010``: Fossel 2010's experiments (section 5) in our simulator.
 
 (a) epsilon-greedy vs softmax, each from an empty Q-table over the same ``compare_shots`` shots (truth
-perception): goals conceded and cumulated Q-values over the shots (the paper's Figures 7 and 8).
-(b) for each perception: keeper_q trained with softmax, keeper_dqn trained, and keeper_rules, then all
-three face the same ``eval_shots`` evaluation shots (a list apart from the training shots) with the
-same env seeds (common random numbers, the perception noise included); save rates on the on-target
-shots with 95% Wilson intervals, and a paired exact McNemar test of each learner against the rules
-(the paper's Figure 9).
+perception): goals conceded and cumulated Q-values over the shots (the paper's Figures 7 and 8). (b) for
+each perception: keeper_q trained with softmax, keeper_dqn trained (each keeping the checkpoint that did
+best on ``validation_shots`` held-out validation shots, checked every ``validation_every`` episodes),
+and keeper_rules, then all three face the same ``eval_shots`` evaluation shots (a list apart from the
+training shots) with the same env seeds (common random numbers, the perception noise included); save
+rates on the on-target shots with 95% Wilson intervals, and a paired exact McNemar test of each learner
+against the rules (the paper's Figure 9).
 
 Jobs (a training run, or a chunk of evaluation shots) run in ``workers`` processes; each writes its
 result into the output directory when it ends, and a rerun skips what is there, so an interrupted
@@ -36,7 +37,7 @@ KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
 def _seeds(seed: int) -> dict[str, int]:
     """Every stream of the experiment, named (they go into the report)."""
     return {"compare_shots": seed + 1, "train_shots": seed + 2, "eval_shots": seed + 3, "learners": seed,
-            "eval_envs": seed + 4}
+            "eval_envs": seed + 4, "validation_shots": seed + 5}
 
 
 @dataclass(frozen=True)
@@ -48,12 +49,14 @@ class Job:
 
 
 def _train_config(config: Fossel2010Config, agent: str, perception: str, episodes: int, selection: str,
-                  shot_seed: int) -> dict[str, Any]:
+                  shot_seed: int, validation_shots: int) -> dict[str, Any]:
     env = config.env.model_dump(mode="json")
     env["perception"]["mode"] = perception
     q = {**config.q.model_dump(mode="json"), "selection": selection}
-    return {"agent": agent, "episodes": episodes, "seed": _seeds(config.seed)["learners"], "shot_seed": shot_seed,
-            "checkpoint_every": 50, "max_cycles": config.max_cycles, "env": env, "q": q,
+    seeds = _seeds(config.seed)
+    return {"agent": agent, "episodes": episodes, "seed": seeds["learners"], "shot_seed": shot_seed,
+            "checkpoint_every": 50, "validation_shots": validation_shots, "validation_every": config.validation_every,
+            "validation_shot_seed": seeds["validation_shots"], "max_cycles": config.max_cycles, "env": env, "q": q,
             "dqn": config.dqn.model_dump(mode="json")}
 
 
@@ -63,15 +66,17 @@ def plan(config: Fossel2010Config, out: Path) -> tuple[list[Job], dict[str, list
     seeds = _seeds(config.seed)
     trainings = []
     for selection in ("epsilon_greedy", "softmax"):
-        payload = _train_config(config, "keeper_q", "truth", config.compare_shots, selection, seeds["compare_shots"])
+        payload = _train_config(config, "keeper_q", "truth", config.compare_shots, selection, seeds["compare_shots"], 0)
         trainings.append(Job("train", f"a_{selection}", {"config": payload, "dir": str(out / f"a_{selection}")},
                              config.compare_shots))
     evaluations: dict[str, list[Job]] = {"": []}
     for perception in config.perceptions:
         for agent, episodes in (("keeper_q", config.train_episodes), ("keeper_dqn", config.dqn_episodes)):
             name = f"b_{perception}_{agent}"
-            payload = _train_config(config, agent, perception, episodes, "softmax", seeds["train_shots"])
-            trainings.append(Job("train", name, {"config": payload, "dir": str(out / name)}, episodes))
+            payload = _train_config(config, agent, perception, episodes, "softmax", seeds["train_shots"],
+                                    config.validation_shots)
+            units = episodes + config.validation_shots * -(-episodes // config.validation_every)
+            trainings.append(Job("train", name, {"config": payload, "dir": str(out / name)}, units))
             evaluations[name] = []
         for agent in KEEPERS:
             needs = "" if agent == "keeper_rules" else f"b_{perception}_{agent}"
@@ -218,7 +223,10 @@ def summarise(config: Fossel2010Config, out: Path) -> dict[str, Any]:
         for agent in ("keeper_q", "keeper_dqn"):
             name = f"b_{perception}_{agent}"
             rows = _read_csv(out / name / "episodes.csv")
-            training[name] = {"episodes": len(rows), "goals": int(rows[-1]["goals_so_far"]) if rows else 0}
+            progress = json.loads((out / name / "progress.json").read_text())
+            training[name] = {"episodes": len(rows), "goals": int(rows[-1]["goals_so_far"]) if rows else 0,
+                              "best_validation": progress["best_validation"], "best_episode": progress["best_episode"],
+                              "validations": progress["validations"]}
     return {"compare": compare, "evaluation": evaluation, "training": training, "seeds": _seeds(config.seed)}
 
 

@@ -127,6 +127,9 @@ def markdown(config: Fossel2010Config, summary: dict[str, Any], command: str, wa
               f"keeper_q trained on {config.train_episodes} shots with softmax (tau {config.q.tau}), keeper_dqn on "
               f"{config.dqn_episodes} shots, each with the perception it is evaluated with; then every keeper "
               f"faces the same {config.eval_shots} evaluation shots (a separate list) with the same env seeds. "
+              f"Each learner is evaluated at the checkpoint that kept out most on-target shots of "
+              f"{config.validation_shots} validation shots (another list), checked every {config.validation_every} "
+              "training shots (table below). "
               "Save rate: on-target shots kept out, with a 95% Wilson interval; the McNemar test pairs each "
               "learner's shots with the rules keeper's.", "",
               "| perception | keeper | goals / shots | on target | save rate on target [95% CI] | outcomes |",
@@ -138,6 +141,11 @@ def markdown(config: Fossel2010Config, summary: dict[str, Any], command: str, wa
             lines.append(f"| {perception} | {KEEPER_LABEL[agent]} | {entry['goals']} / {entry['shots']} | "
                          f"{entry['on_target']} | {_percent(entry['save_rate'])} [{_percent(low)}, {_percent(high)}]"
                          f" | {outcomes} |")
+    lines += ["", "| training run | shots | goals conceded in training | best validation save rate | at shot |",
+              "|---|---|---|---|---|"]
+    for name, entry in summary["training"].items():
+        best = "-" if entry["best_validation"] is None else _percent(entry["best_validation"])
+        lines.append(f"| {name} | {entry['episodes']} | {entry['goals']} | {best} | {entry['best_episode'] or '-'} |")
     lines += ["", "![Figure 9](fig9_save_rates.png)", "", "Learning curves:", ""]
     lines += [f"![{name}]({name}_learning_curve.png)" for name in summary["training"]]
     lines.append("")

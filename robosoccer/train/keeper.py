@@ -1,10 +1,13 @@
 """``robosoccer train keeper``: one keeper (``keeper_q`` or ``keeper_dqn``) learning from launched shots.
 
-The run directory gets, as it goes: the policy (``keeper_q.npz`` or ``keeper_dqn.safetensors``) and
-its JSON card, rewritten atomically every ``checkpoint_every`` episodes; ``episodes.csv``, one row per
-shot, flushed as it is written; ``progress.json`` (episodes done and the config); and at the end
-``learning_curve.png``. Rerunning with the same config in the same directory resumes after the last
-checkpoint (rows written after it are dropped and replayed, so the result is the same as an
+The run directory gets, as it goes: ``checkpoint/`` (the learner as it is, and for the DQN its buffer
+and optimiser), rewritten atomically every ``checkpoint_every`` episodes; the policy (``keeper_q.npz``
+or ``keeper_dqn.safetensors``) and its JSON card: the latest checkpoint, or with ``validation_shots``
+the checkpoint that kept out most on-target validation shots (greedy, checked every ``validation_every``
+episodes on shots of their own list, ``validation.csv``); ``episodes.csv``, one row per training shot,
+flushed as it is written; ``progress.json`` (episodes done, the validation record, the config); and at
+the end ``learning_curve.png``. Rerunning with the same config in the same directory resumes after the
+last checkpoint (rows written after it are dropped and replayed, so the result is the same as an
 uninterrupted run). Ctrl-C (SIGINT) lets the shot in play finish, writes a checkpoint and stops; a
 second Ctrl-C stops at once, keeping the last periodic checkpoint.
 """
@@ -17,7 +20,7 @@ import signal
 import threading
 from collections.abc import Callable
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
@@ -58,7 +61,22 @@ def policy_path(run_dir: Path, agent: str) -> Path:
 
 
 def _training_state_path(run_dir: Path) -> Path:
-    return run_dir / "training_state.safetensors"
+    return run_dir / "checkpoint" / "training_state.safetensors"
+
+
+def _checkpoint_path(run_dir: Path, agent: str) -> Path:
+    return run_dir / "checkpoint" / policy_path(run_dir, agent).name
+
+
+@dataclass
+class Record:
+    """What a run has done so far (saved in progress.json)."""
+
+    episodes_done: int = 0
+    goals: int = 0
+    best_validation: float | None = None  # kept-out rate on the on-target validation shots
+    best_episode: int | None = None
+    validations: list[dict[str, float]] = field(default_factory=list)
 
 
 def _read_rows(csv_path: Path, keep: int) -> list[dict[str, str]]:
@@ -68,38 +86,64 @@ def _read_rows(csv_path: Path, keep: int) -> list[dict[str, str]]:
         return list(csv.DictReader(handle))[:keep]
 
 
-def _checkpoint(learner, run_dir: Path, config: KeeperTrainConfig, episodes_done: int, goals: int) -> None:
-    path = policy_path(run_dir, config.agent)
-    learner.save(path, training=config.model_dump(mode="json"), seed=config.seed, episodes=episodes_done,
-                 goals_conceded=goals)
+def _card(config: KeeperTrainConfig, record: Record, episodes: int) -> dict:
+    return {"training": config.model_dump(mode="json"), "seed": config.seed, "episodes": episodes,
+            "goals_conceded_in_training": record.goals, "validation_save_rate": record.best_validation}
+
+
+def _checkpoint(learner, run_dir: Path, config: KeeperTrainConfig, record: Record) -> None:
+    learner.save(_checkpoint_path(run_dir, config.agent), **_card(config, record, record.episodes_done))
     if isinstance(learner, DQNKeeper):
         learner.save_training_state(_training_state_path(run_dir))
-    progress = {"episodes_done": episodes_done, "goals": goals, "config": config.model_dump(mode="json")}
+    if not config.validation_shots:  # the policy is the latest learner
+        learner.save(policy_path(run_dir, config.agent), **_card(config, record, record.episodes_done))
+    progress = {**asdict(record), "config": config.model_dump(mode="json")}
     write_atomically(run_dir / "progress.json", (json.dumps(progress, indent=2) + "\n").encode())
 
 
-def _resume(learner, run_dir: Path, config: KeeperTrainConfig) -> tuple[int, int]:
+def _validate(learner, env: PenaltyEnv, config: KeeperTrainConfig, record: Record, run_dir: Path) -> None:
+    """Greedy play on the validation shots; the best so far becomes the policy."""
+    learner.learning = False
+    try:
+        results = [play_shot(env, learner, draw_shot(shot_rng(config.validation_shot_seed, i), config.env.shots),
+                             i, config.validation_shot_seed) for i in range(config.validation_shots)]
+    finally:
+        learner.learning = True
+    on_target = [r for r in results if r.on_target]
+    rate = sum(not r.conceded for r in on_target) / max(1, len(on_target))
+    record.validations.append({"episode": record.episodes_done, "save_rate": rate})
+    if record.best_validation is None or rate > record.best_validation:
+        record.best_validation, record.best_episode = rate, record.episodes_done
+        learner.save(policy_path(run_dir, config.agent), **_card(config, record, record.episodes_done))
+
+
+def _resume(learner, run_dir: Path, config: KeeperTrainConfig) -> Record:
     progress_path = run_dir / "progress.json"
     if not progress_path.exists():
-        return 0, 0
+        return Record()
     try:
         progress = json.loads(progress_path.read_text())
-        saved_config = dict(progress["config"])
-        done = int(progress["episodes_done"])
+        saved_config = dict(progress.pop("config"))
+        record = Record(**progress)
     except (ValueError, KeyError, TypeError) as error:
         raise RunDirError(f"{progress_path}: damaged ({error}); delete the run directory to start afresh") from None
     # The same run, perhaps to be extended to more episodes.
     saved_config.pop("episodes", None)
     if saved_config != config.model_dump(mode="json", exclude={"episodes"}):
         raise RunDirError(f"{run_dir} holds a run with another config: pick a new --out directory or delete it")
-    if done:
-        saved = type(learner).load(policy_path(run_dir, config.agent))
+    if record.episodes_done:
+        saved = type(learner).load(_checkpoint_path(run_dir, config.agent))
         if isinstance(learner, QKeeper):
             learner.table = saved.table
         else:
             learner.network.load_state_dict(saved.network.state_dict())
             learner.load_training_state(_training_state_path(run_dir))
-    return done, int(progress["goals"])
+    return record
+
+
+def _write_validation_csv(run_dir: Path, record: Record) -> None:
+    lines = ["episode,save_rate"] + [f"{v['episode']},{v['save_rate']:.4f}" for v in record.validations]
+    write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
 
 
 class StopFlag:
@@ -140,7 +184,8 @@ def train_keeper(
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     learner = make_learner(config)
-    done, goals = _resume(learner, run_dir, config)
+    record = _resume(learner, run_dir, config)
+    done, goals = record.episodes_done, record.goals
     csv_path = run_dir / "episodes.csv"
     rows = _read_rows(csv_path, done)
     env = PenaltyEnv(config.env, max_cycles=config.max_cycles)
@@ -173,11 +218,16 @@ def train_keeper(
                         on_episode(result)
                     bar.update(1)
                     bar.set_postfix(goals=goals, rate=f"{goals / episode:.2f}")
+                    record.episodes_done, record.goals = episode, goals
+                    if config.validation_shots and (episode % config.validation_every == 0
+                                                    or episode == config.episodes):
+                        _validate(learner, env, config, record, run_dir)
+                        _write_validation_csv(run_dir, record)
                     if episode % config.checkpoint_every == 0 or episode == config.episodes:
-                        _checkpoint(learner, run_dir, config, episode, goals)
+                        _checkpoint(learner, run_dir, config, record)
                 if stop.requested and episode < config.episodes:
                     interrupted = True
-                    _checkpoint(learner, run_dir, config, episode, goals)
+                    _checkpoint(learner, run_dir, config, record)
                     bar.write(f"stopped after {episode} shots: checkpoint in {run_dir}; run again to resume")
         finally:
             bar.close()

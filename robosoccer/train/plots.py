@@ -50,6 +50,15 @@ def learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 50)
     rewards = [float(r["reward"]) for r in rows]
     right.plot(episodes, moving_average(rewards, window), color="tab:blue")
     right.set(xlabel="shot", ylabel=f"reward, moving average of {window}", title="Fossel reward (100 / 75 / -10)")
+    validation_csv = Path(csv_path).parent / "validation.csv"
+    if validation_csv.exists():
+        with validation_csv.open(newline="") as handle:
+            checks = list(csv.DictReader(handle))
+        twin = right.twinx()
+        twin.plot([int(c["episode"]) for c in checks], [float(c["save_rate"]) for c in checks], "o-",
+                  color="tab:green", label="validation save rate (greedy)")
+        twin.set(ylim=(0, 1), ylabel="validation save rate on target")
+        twin.legend(loc="lower right")
     for axis in (left, right):
         axis.grid(alpha=0.3)
     return save_figure(fig, png_path)
