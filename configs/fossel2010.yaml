@@ -6,5 +6,7 @@ train_episodes: 1000
 dqn_episodes: 1000
 eval_shots: 400
 eval_chunk: 50
+validation_shots: 50      # (b): each learner keeps its best checkpoint on 50 held-out validation shots ...
+validation_every: 100     # ... checked every 100 training shots
 perceptions: [truth, noisy]
 max_cycles: 240

@@ -5,6 +5,8 @@ train_episodes: 8
 dqn_episodes: 8
 eval_shots: 12
 eval_chunk: 6
+validation_shots: 2
+validation_every: 4
 perceptions: [truth, noisy]
 max_cycles: 240
 dqn:
