@@ -2,6 +2,7 @@
 # The paper's sizes: 100 shots to compare the action selections, 1000 training shots, 400 evaluation shots.
 seed: 2010
 compare_shots: 100
+compare_runs: 5              # (a) repeated with new shots and seeds
 train_episodes: 1000
 dqn_episodes: 1000
 eval_shots: 400

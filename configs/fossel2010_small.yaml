@@ -1,6 +1,7 @@
 # A small budget of the same experiment, for CI and a first look (about a minute on two cores).
 seed: 2010
 compare_shots: 8
+compare_runs: 2
 train_episodes: 8
 dqn_episodes: 8
 eval_shots: 12

@@ -298,6 +298,7 @@ class Fossel2010Config(KeeperDrillModel):
 
     seed: int = Field(2010, ge=0, description="every shot list and env seed derives from it")
     compare_shots: int = Field(100, ge=1)
+    compare_runs: int = Field(5, ge=1, description="(a) is repeated this often (new shots and learner seeds)")
     train_episodes: int = Field(1000, ge=1)
     dqn_episodes: int = Field(1000, ge=1)
     eval_shots: int = Field(400, ge=1)

@@ -106,7 +106,7 @@ def test_the_fossel2010_experiment_at_a_small_budget_writes_its_report(tmp_path)
         for keeper in ("keeper_rules", "keeper_q", "keeper_dqn"):
             entry = results["evaluation"][perception][keeper]
             assert entry["shots"] == 12 and 0.0 <= entry["ci95"][0] <= entry["save_rate"] <= entry["ci95"][1] <= 1
-    assert len(results["compare"]["softmax"]["goals"]) == 8
+    assert len(results["compare"]["softmax"]["goals"]) == 8 and len(results["compare"]["softmax"]["goals_runs"]) == 2
     # every keeper faced the same shots
     rows = [json.loads(p.read_text()) for p in sorted((out / "eval").glob("truth_*.json"))]
     shots = {tuple((r["shot"], r["target_y_m"]) for r in chunk) for chunk in rows}

@@ -1,6 +1,7 @@
 """``robosoccer experiment fossel2010``: Fossel 2010's experiments (section 5) in our simulator.
 
 (a) epsilon-greedy vs softmax, each from an empty Q-table over the same ``compare_shots`` shots (truth
+perception), repeated ``compare_runs`` times with new shots and seeds
 perception): goals conceded and cumulated Q-values over the shots (the paper's Figures 7 and 8). (b) for
 each perception: keeper_q trained with softmax, keeper_dqn trained (each keeping the checkpoint that did
 best on ``validation_shots`` held-out validation shots, checked every ``validation_every`` episodes),
@@ -25,6 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 from robosoccer.agents.policy_files import write_atomically
@@ -49,12 +51,13 @@ class Job:
 
 
 def _train_config(config: Fossel2010Config, agent: str, perception: str, episodes: int, selection: str,
-                  shot_seed: int, validation_shots: int) -> dict[str, Any]:
+                  shot_seed: int, validation_shots: int, learner_seed: int | None = None) -> dict[str, Any]:
     env = config.env.model_dump(mode="json")
     env["perception"]["mode"] = perception
     q = {**config.q.model_dump(mode="json"), "selection": selection}
     seeds = _seeds(config.seed)
-    return {"agent": agent, "episodes": episodes, "seed": seeds["learners"], "shot_seed": shot_seed,
+    learner_seed = seeds["learners"] if learner_seed is None else learner_seed
+    return {"agent": agent, "episodes": episodes, "seed": learner_seed, "shot_seed": shot_seed,
             "checkpoint_every": 50, "validation_shots": validation_shots, "validation_every": config.validation_every,
             "validation_shot_seed": seeds["validation_shots"], "max_cycles": config.max_cycles, "env": env, "q": q,
             "dqn": config.dqn.model_dump(mode="json")}
@@ -65,10 +68,12 @@ def plan(config: Fossel2010Config, out: Path) -> tuple[list[Job], dict[str, list
     '' for none)."""
     seeds = _seeds(config.seed)
     trainings = []
-    for selection in ("epsilon_greedy", "softmax"):
-        payload = _train_config(config, "keeper_q", "truth", config.compare_shots, selection, seeds["compare_shots"], 0)
-        trainings.append(Job("train", f"a_{selection}", {"config": payload, "dir": str(out / f"a_{selection}")},
-                             config.compare_shots))
+    for run in range(config.compare_runs):  # both selections face the same shots in a run
+        for selection in ("epsilon_greedy", "softmax"):
+            payload = _train_config(config, "keeper_q", "truth", config.compare_shots, selection,
+                                    seeds["compare_shots"] + 1000 * run, 0, seeds["learners"] + 1000 * run)
+            name = f"a_{selection}_{run}"
+            trainings.append(Job("train", name, {"config": payload, "dir": str(out / name)}, config.compare_shots))
     evaluations: dict[str, list[Job]] = {"": []}
     for perception in config.perceptions:
         for agent, episodes in (("keeper_q", config.train_episodes), ("keeper_dqn", config.dqn_episodes)):
@@ -194,11 +199,12 @@ def _evaluation_rows(out: Path, perception: str, agent: str) -> list[dict[str, A
 def summarise(config: Fossel2010Config, out: Path) -> dict[str, Any]:
     compare = {}
     for selection in ("epsilon_greedy", "softmax"):
-        rows = _read_csv(out / f"a_{selection}" / "episodes.csv")
-        compare[selection] = {
-            "goals": [int(r["goals_so_far"]) for r in rows],
-            "cumulated_q": [float(r["cumulated_q"]) for r in rows],
-        }
+        runs = [_read_csv(out / f"a_{selection}_{run}" / "episodes.csv") for run in range(config.compare_runs)]
+        goals = [[int(r["goals_so_far"]) for r in rows] for rows in runs]
+        cumulated = [[float(r["cumulated_q"]) for r in rows] for rows in runs]
+        compare[selection] = {"goals_runs": goals, "cumulated_q_runs": cumulated,
+                              "goals": [float(v) for v in np.mean(goals, axis=0)],
+                              "cumulated_q": [float(v) for v in np.mean(cumulated, axis=0)]}
     evaluation: dict[str, dict[str, Any]] = {}
     for perception in config.perceptions:
         evaluation[perception] = {}

@@ -23,8 +23,11 @@ def figures(summary: dict[str, Any], out: Path) -> dict[str, Path]:
     for key, ylabel, name in (("goals", "goals conceded (cumulative)", "fig7_goals.png"),
                               ("cumulated_q", "cumulated Q-values", "fig8_cumulated_q.png")):
         fig, axis = plt.subplots(figsize=(6, 3.8))
-        for selection, series in summary["compare"].items():
-            axis.plot(np.arange(1, len(series[key]) + 1), series[key], label=SELECTION_LABEL[selection])
+        for (selection, series), colour in zip(summary["compare"].items(), ("tab:orange", "tab:blue"), strict=False):
+            for run in series[f"{key}_runs"]:
+                axis.plot(np.arange(1, len(run) + 1), run, color=colour, alpha=0.25, linewidth=0.8)
+            axis.plot(np.arange(1, len(series[key]) + 1), series[key], color=colour,
+                      label=f"{SELECTION_LABEL[selection]} (mean of {len(series[f'{key}_runs'])} runs)")
         axis.set(xlabel="shot (episode)", ylabel=ylabel, title=f"{ylabel}: epsilon-greedy vs softmax")
         axis.grid(alpha=0.3)
         axis.legend()
@@ -61,19 +64,27 @@ def findings(summary: dict[str, Any]) -> list[str]:
     compare, evaluation = summary["compare"], summary["evaluation"]
     lines = []
     eps_goals, soft_goals = compare["epsilon_greedy"]["goals"][-1], compare["softmax"]["goals"][-1]
+    wins = sum(s[-1] < e[-1] for s, e in zip(compare["softmax"]["goals_runs"], compare["epsilon_greedy"]["goals_runs"],
+                                             strict=True))
+    runs = len(compare["softmax"]["goals_runs"])
     lines.append(f"- Softmax concedes fewer goals than epsilon-greedy while learning (Figure 7): "
-                 f"{_verdict(soft_goals < eps_goals)} ({soft_goals} vs {eps_goals} goals).")
+                 f"{_verdict(soft_goals < eps_goals)} ({soft_goals:.1f} vs {eps_goals:.1f} goals on average; "
+                 f"fewer in {wins} of {runs} runs).")
     eps_q, soft_q = compare["epsilon_greedy"]["cumulated_q"][-1], compare["softmax"]["cumulated_q"][-1]
     lines.append(f"- Softmax reaches higher cumulated Q-values (Figure 8): {_verdict(soft_q > eps_q)} "
-                 f"({soft_q:.0f} vs {eps_q:.0f}).")
+                 f"({soft_q:.0f} vs {eps_q:.0f} on average).")
     truth = evaluation.get("truth")
     if truth:
         q, rules = truth["keeper_q"], truth["keeper_rules"]
         overlap = q["ci95"][0] <= rules["ci95"][1] and rules["ci95"][0] <= q["ci95"][1]
-        lines.append(f"- With true positions Q-learning does not do better than the hard-coded keeper (\"both "
-                     f"perform equally good\", Figure 9): {_verdict(q['save_rate'] <= rules['save_rate'] or overlap)} "
-                     f"(keeper_q {_percent(q['save_rate'])}, keeper_rules {_percent(rules['save_rate'])}, "
-                     f"McNemar p = {q['vs_rules']['mcnemar_p']:.3f}).")
+        figures = (f"keeper_q {_percent(q['save_rate'])}, keeper_rules {_percent(rules['save_rate'])}, "
+                   f"McNemar p = {q['vs_rules']['mcnemar_p']:.3f}")
+        better = q["save_rate"] > rules["save_rate"] and q["vs_rules"]["mcnemar_p"] < 0.05
+        lines.append(f"- Q-learning does not outperform the hard-coded keeper (Figure 9): {_verdict(not better)} "
+                     f"({figures}).")
+        lines.append(f"- With true positions both perform equally well (\"Q-real\"): "
+                     f"{_verdict(overlap and q['vs_rules']['mcnemar_p'] >= 0.05)} (the 95% intervals "
+                     f"{'overlap' if overlap else 'do not overlap'}; {figures}).")
     noisy = evaluation.get("noisy")
     if truth and noisy:
         q_drop = truth["keeper_q"]["save_rate"] - noisy["keeper_q"]["save_rate"]
@@ -115,13 +126,16 @@ def markdown(config: Fossel2010Config, summary: dict[str, Any], command: str, wa
         "",
         "## (a) epsilon-greedy vs softmax from an empty Q-table",
         "",
-        f"{config.compare_shots} shots, the same for both, `truth` perception.",
+        f"{config.compare_shots} shots, the same for both, `truth` perception; {config.compare_runs} runs, each with "
+        "shots and learner seeds of its own (thin lines in the figures; the thick ones are the means).",
         "",
-        "| action selection | goals conceded | cumulated Q at the end |",
+        "| action selection | goals conceded (mean; per run) | cumulated Q at the end (mean) |",
         "|---|---|---|",
     ]
     for selection, series in compare.items():
-        lines.append(f"| {SELECTION_LABEL[selection]} | {series['goals'][-1]} | {series['cumulated_q'][-1]:.1f} |")
+        per_run = ", ".join(str(run[-1]) for run in series["goals_runs"])
+        lines.append(f"| {SELECTION_LABEL[selection]} | {series['goals'][-1]:.1f}; {per_run} | "
+                     f"{series['cumulated_q'][-1]:.1f} |")
     lines += ["", "![Figure 7](fig7_goals.png) ![Figure 8](fig8_cumulated_q.png)", "",
               "## (b) Q-learning vs hard-coded vs DQN", "",
               f"keeper_q trained on {config.train_episodes} shots with softmax (tau {config.q.tau}), keeper_dqn on "
