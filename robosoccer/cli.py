@@ -1,4 +1,4 @@
-"""The command line: ``robosoccer play | train keeper | experiment fossel2010``.
+"""The command line: ``robosoccer play | train keeper|kick | experiment fossel2010|claes2009``.
 
 Errors in what the user gave (a bad path, config or name) print one line and exit with status 2.
 """
@@ -55,6 +55,15 @@ def build_parser() -> argparse.ArgumentParser:
     keeper.add_argument("--out", help="run directory (default runs/<config name>)")
     keeper.add_argument("--episodes", type=_positive_int, help="override the config's episode count")
     keeper.add_argument("--no-progress", action="store_true", help="no progress bar")
+    kick = what.add_parser(
+        "kick", help="train the learned kick (kick_q) in robosoccer/Kick-v0",
+        description="Train Claes 2009's learned kick (KickTrainConfig). Writes kick_q.npz and its card, "
+                    "episodes.csv and learning_curve.png into --out; rerunning resumes there.",
+    )
+    kick.add_argument("--config", required=True, help="YAML file, e.g. configs/kick_q.yaml")
+    kick.add_argument("--out", help="run directory (default runs/<config name>)")
+    kick.add_argument("--episodes", type=_positive_int, help="override the config's episode count")
+    kick.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     experiment = commands.add_parser("experiment", help="reproduce a paper's experiments and write a report")
     which = experiment.add_subparsers(dest="which", required=True, metavar="NAME")
@@ -67,6 +76,16 @@ def build_parser() -> argparse.ArgumentParser:
     fossel.add_argument("--out", default="reports/fossel2010", help="output directory (default reports/fossel2010)")
     fossel.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
     fossel.add_argument("--no-progress", action="store_true", help="no progress bar")
+    claes = which.add_parser(
+        "claes2009", help="the learned kick's grid: Q-learning vs SARSA x selections x alpha x gamma (seed 002)",
+        description="Claes 2009's grid: every cell runs several independent kick trainings; writes Table 1, "
+                    "the learning curves and the findings into --out/report.md. Resumable: finished runs "
+                    "are kept and skipped, so the grid can run in parts.",
+    )
+    claes.add_argument("--config", default="configs/claes2009.yaml", help="YAML file (Claes2009Config)")
+    claes.add_argument("--out", default="reports/claes2009", help="output directory (default reports/claes2009)")
+    claes.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
+    claes.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
 
@@ -117,6 +136,38 @@ def _train_keeper(args: argparse.Namespace) -> int:
     return 130 if summary.interrupted else 0
 
 
+def _train_kick(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robosoccer.config import KickTrainConfig
+    from robosoccer.train.kick import train_kick
+
+    config = load_yaml(args.config, KickTrainConfig)
+    if args.episodes:
+        config = config.model_copy(update={"episodes": args.episodes})
+    out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
+    s = config.learner
+    print(f"training kick_q ({s.algorithm}, {s.selection}, alpha {s.alpha:g} {s.alpha_schedule}, gamma {s.gamma:g}) "
+          f"for {config.episodes} episodes in {out}")
+    started = time.perf_counter()
+    summary = train_kick(config, out, progress=not args.no_progress)
+    print(f"{summary.episodes} episodes ({time.perf_counter() - started:.0f} s): {summary.goals} goals, "
+          f"{summary.falls} falls; policy {summary.policy_path}, episodes {summary.csv_path}"
+          + (f", curve {summary.curve_path}" if summary.curve_path else ""))
+    return 130 if summary.interrupted else 0
+
+
+def _experiment_claes2009(args: argparse.Namespace) -> int:
+    from robosoccer.config import Claes2009Config
+    from robosoccer.train.claes2009 import run_experiment
+
+    config = load_yaml(args.config, Claes2009Config)
+    command = f"robosoccer experiment claes2009 --config {args.config} --out {args.out} --workers {args.workers}"
+    report = run_experiment(config, args.out, args.workers, progress=not args.no_progress, command=command)
+    print(f"report: {report}")
+    return 0
+
+
 def _experiment_fossel2010(args: argparse.Namespace) -> int:
     from robosoccer.config import Fossel2010Config
     from robosoccer.train.fossel2010 import run_fossel2010
@@ -133,16 +184,16 @@ def main(argv: list[str] | None = None) -> int:
     from robosoccer.agents.registry import UnknownPolicyError
     from robosoccer.learning.qtable import QTableError
     from robosoccer.sim.world import DisplayUnavailableError
-    from robosoccer.train.keeper import RunDirError
+    from robosoccer.train.runs import RunDirError
 
     args = build_parser().parse_args(argv)
     try:
         if args.command == "play":
             return _play(args)
         if args.command == "train":
-            return _train_keeper(args)
+            return _train_keeper(args) if args.what == "keeper" else _train_kick(args)
         if args.command == "experiment":
-            return _experiment_fossel2010(args)
+            return _experiment_fossel2010(args) if args.which == "fossel2010" else _experiment_claes2009(args)
     except (ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError, QTableError,
             RunDirError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)

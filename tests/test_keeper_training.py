@@ -13,7 +13,8 @@ import pytest
 
 from robosoccer.cli import main
 from robosoccer.config import KeeperTrainConfig, validate
-from robosoccer.train.keeper import RunDirError, train_keeper
+from robosoccer.train.keeper import train_keeper
+from robosoccer.train.runs import RunDirError
 
 REPO = Path(__file__).resolve().parents[1]
 

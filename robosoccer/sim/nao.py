@@ -433,6 +433,45 @@ class Nao:
         positions = np.array([base, *[s[0] for s in states]])
         return self._masses_kg @ positions / self.total_mass_kg
 
+    def centre_of_mass_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """World position (m) and velocity (m/s) of the whole robot's centre of mass, from one read."""
+        states = self.client.getLinkStates(
+            self.body_id, self._link_ids, computeLinkVelocity=1, computeForwardKinematics=1
+        )
+        base_position = self.client.getBasePositionAndOrientation(self.body_id)[0]
+        base_velocity = self.client.getBaseVelocity(self.body_id)[0]
+        positions = np.array([base_position, *[s[0] for s in states]])
+        velocities = np.array([base_velocity, *[s[6] for s in states]])
+        return self._masses_kg @ positions / self.total_mass_kg, self._masses_kg @ velocities / self.total_mass_kg
+
+    def sole_rectangle_xy(self, foot: str) -> tuple[float, float, float, float]:
+        """(min x, max x, min y, max y) in metres of the ``foot`` link's sole box ('l_foot' or 'r_foot'),
+        in the foot's own frame (x forward, y left; the frame of ``in_foot_frame_xy``)."""
+        link = self.link_index(foot)
+        corners = np.concatenate([c for f, _, c in self._foot_boxes if f == link])
+        return (float(corners[:, 0].min()), float(corners[:, 0].max()),
+                float(corners[:, 1].min()), float(corners[:, 1].max()))
+
+    def in_foot_frame_xy(self, foot: str, point_world: np.ndarray) -> np.ndarray:
+        """The ground point ``point_world`` (x, y) in the ``foot``'s frame, seen from above: the foot's
+        yaw only, so a foot tipped on its edge still gets a rectangle on the ground."""
+        state = self.client.getLinkState(self.body_id, self.link_index(foot), computeForwardKinematics=1)
+        origin, orientation = np.array(state[0]), state[1]
+        yaw = self.client.getEulerFromQuaternion(orientation)[2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        d = np.asarray(point_world[:2], dtype=np.float64) - origin[:2]
+        return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+
+    def set_asleep(self, asleep: bool) -> None:
+        """Let the robot at rest sleep (Bullet's deactivation: not simulated until something touches it),
+        or keep it always awake. A robot standing idle costs as much as a moving one otherwise: the
+        solver still works on its 25 motors and its foot contacts."""
+        enable = p.ACTIVATION_STATE_ENABLE_SLEEPING if asleep else p.ACTIVATION_STATE_DISABLE_SLEEPING
+        for link in range(-1, self.client.getNumJoints(self.body_id)):
+            self.client.changeDynamics(self.body_id, link, activationState=enable)
+        state = p.ACTIVATION_STATE_SLEEP if asleep else p.ACTIVATION_STATE_WAKE_UP
+        self.client.changeDynamics(self.body_id, -1, activationState=state)
+
     def zmp(self) -> np.ndarray | None:
         """Centre of pressure (x, y) of the feet's ground contact normal forces; None without foot contact.
 

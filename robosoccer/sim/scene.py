@@ -10,7 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as p
 
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, Field
@@ -59,15 +58,8 @@ class PenaltyScene:
         self.physics_steps = 0
 
     def set_asleep(self, name: str, asleep: bool) -> None:
-        """Put a robot at rest to sleep (Bullet's deactivation: not simulated until something touches
-        it), or keep it always awake. An idle robot standing aside costs as much as a moving one
-        otherwise: the solver still works on its 25 motors and its foot contacts."""
-        body = self.robot_ids[name]
-        enable = p.ACTIVATION_STATE_ENABLE_SLEEPING if asleep else p.ACTIVATION_STATE_DISABLE_SLEEPING
-        for link in range(-1, self.client.getNumJoints(body)):
-            self.client.changeDynamics(body, link, activationState=enable)
-        state = p.ACTIVATION_STATE_SLEEP if asleep else p.ACTIVATION_STATE_WAKE_UP
-        self.client.changeDynamics(body, -1, activationState=state)
+        """Put robot ``name`` at rest to sleep or keep it awake (``Nao.set_asleep``)."""
+        self.robots[name].set_asleep(asleep)
 
     @property
     def time_s(self) -> float:

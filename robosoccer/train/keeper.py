@@ -16,10 +16,7 @@ from __future__ import annotations
 
 import csv
 import json
-import signal
-import threading
 from collections.abc import Callable
-from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -30,14 +27,11 @@ from robosoccer.config import KeeperTrainConfig
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.rules.shots import draw_shot, shot_rng
 from robosoccer.train.drill import ShotResult, play_shot
+from robosoccer.train.runs import RunDirError, read_rows, stop_on_sigint
 
 CSV_FIELDS = ("episode", "outcome", "reward", "conceded", "goals_so_far", "decisions", "time_s", "keeper_fallen",
               "on_target", "start_x_m", "start_y_m", "target_y_m", "speed_mps", "cumulated_q", "epsilon")
 POLICY_SUFFIX = {"keeper_q": ".npz", "keeper_dqn": ".safetensors"}
-
-
-class RunDirError(ValueError):
-    """A run directory that holds another run; the message says what to do."""
 
 
 @dataclass
@@ -77,13 +71,6 @@ class Record:
     best_validation: float | None = None  # kept-out rate on the on-target validation shots
     best_episode: int | None = None
     validations: list[dict[str, float]] = field(default_factory=list)
-
-
-def _read_rows(csv_path: Path, keep: int) -> list[dict[str, str]]:
-    if not csv_path.exists():
-        return []
-    with csv_path.open(newline="") as handle:
-        return list(csv.DictReader(handle))[:keep]
 
 
 def _card(config: KeeperTrainConfig, record: Record, episodes: int) -> dict:
@@ -146,32 +133,6 @@ def _write_validation_csv(run_dir: Path, record: Record) -> None:
     write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
 
 
-class StopFlag:
-    """Set by the first SIGINT; the second one interrupts as usual."""
-
-    def __init__(self) -> None:
-        self.requested = False
-
-
-@contextmanager
-def stop_on_sigint():
-    flag = StopFlag()
-    if threading.current_thread() is not threading.main_thread():
-        yield flag  # signals reach only the main thread: nothing to install
-        return
-
-    def handle(signum, frame):
-        if flag.requested:
-            raise KeyboardInterrupt
-        flag.requested = True
-
-    previous = signal.signal(signal.SIGINT, handle)
-    try:
-        yield flag
-    finally:
-        signal.signal(signal.SIGINT, previous)
-
-
 def train_keeper(
     config: KeeperTrainConfig,
     run_dir: str | Path,
@@ -187,7 +148,7 @@ def train_keeper(
     record = _resume(learner, run_dir, config)
     done, goals = record.episodes_done, record.goals
     csv_path = run_dir / "episodes.csv"
-    rows = _read_rows(csv_path, done)
+    rows = read_rows(csv_path, done)
     env = PenaltyEnv(config.env, max_cycles=config.max_cycles)
     interrupted = False
     with csv_path.open("w", newline="") as handle:
