@@ -20,12 +20,18 @@ def test_eighty_actions_each_moving_two_joints_one_bucket_every_move_twice():
 def test_buckets_and_unsupported_moves():
     buckets = JointBuckets(np.zeros(5), np.full(5, 1.0), n=4)
     assert buckets.index(np.array([0.0, 0.24, 0.26, 0.99, 1.3])).tolist() == [0, 0, 1, 3, 3]
-    assert buckets.centre(np.array([0, 1, 2, 3, 0])).tolist() == [0.125, 0.375, 0.625, 0.875, 0.125]
     up_both = next(a for a in KICK_ACTIONS if (a.first, a.first_step, a.second, a.second_step) == (0, 1, 1, 1))
-    moved, ok = buckets.apply(np.array([1, 1, 0, 0, 0]), up_both)
-    assert ok and moved.tolist() == [2, 2, 0, 0, 0]
-    stuck, ok = buckets.apply(np.array([3, 1, 0, 0, 0]), up_both)  # joint 0 is at its top bucket
-    assert not ok and stuck.tolist() == [3, 1, 0, 0, 0]
+    moved, ok = buckets.move(np.array([0.3, 0.3, 0.1, 0.1, 0.1]), up_both)  # one bucket = 0.25 rad up
+    assert ok and moved == pytest.approx([0.55, 0.55, 0.1, 0.1, 0.1])
+    stuck, ok = buckets.move(np.array([0.8, 0.3, 0.1, 0.1, 0.1]), up_both)  # joint 0 is in its top bucket
+    assert not ok and stuck.tolist() == [0.8, 0.3, 0.1, 0.1, 0.1]
+    mask = buckets.supported(np.array([0.8, 0.3, 0.1, 0.1, 0.1]))  # joint 0 at the top, 2-4 at the bottom
+    for action, allowed in zip(KICK_ACTIONS, mask, strict=True):
+        blocked = any((j == 0 and s > 0) or (j >= 2 and s < 0)
+                      for j, s in ((action.first, action.first_step), (action.second, action.second_step)))
+        assert allowed == (not blocked)
+    # allowed directions per joint: 1, 2, 1, 1, 1; ordered pairs: 6 ** 2 - (1 + 4 + 1 + 1 + 1)
+    assert mask.sum() == 28
     assert KICK_JOINTS[0] == "LHipRoll"
 
 

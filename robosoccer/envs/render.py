@@ -18,12 +18,19 @@ CAMERA_FOV_DEG = 60.0
 
 def render_rgb(scene: PenaltyScene, width_px: int, height_px: int) -> np.ndarray:
     """An HxWx3 uint8 frame of the penalty area."""
-    client = scene.client
+    return render_view(scene.client, CAMERA_TARGET, CAMERA_DISTANCE_M, CAMERA_YAW_DEG, CAMERA_PITCH_DEG,
+                       width_px, height_px)
+
+
+def render_view(
+    client, target_xyz, distance_m: float, yaw_deg: float, pitch_deg: float, width_px: int, height_px: int
+) -> np.ndarray:
+    """An HxWx3 uint8 frame from a camera orbiting ``target_xyz`` (PyBullet's yaw/pitch convention)."""
     view = client.computeViewMatrixFromYawPitchRoll(
-        cameraTargetPosition=CAMERA_TARGET,
-        distance=CAMERA_DISTANCE_M,
-        yaw=CAMERA_YAW_DEG,
-        pitch=CAMERA_PITCH_DEG,
+        cameraTargetPosition=tuple(float(v) for v in target_xyz),
+        distance=distance_m,
+        yaw=yaw_deg,
+        pitch=pitch_deg,
         roll=0.0,
         upAxisIndex=2,
     )
@@ -35,4 +42,3 @@ def render_rgb(scene: PenaltyScene, width_px: int, height_px: int) -> np.ndarray
         lightDirection=(1.0, 1.0, 2.0),
     )
     return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()
-

@@ -5,8 +5,11 @@
   plus the time step.
 - Actions: a move of two different joints one bucket each, in either direction. Counted as the paper
   does, 5 * 4 * 2 * 2 = 80: an ordered pair (first joint, second joint) with a direction each, so
-  every move appears twice ((i +, j -) and (j -, i +) are one move). A move that would leave a
-  joint's range is an unsupported move: the joints stay where they are (``apply`` says so).
+  every move appears twice ((i +, j -) and (j -, i +) are one move). As in the paper's section 4.1, a
+  move adds or subtracts one bucket's width to the joint's commanded angle (so the grid of commanded
+  angles is anchored where the learner took over, and the first move does not jump to a bucket's
+  centre). A move that would take a joint past its end bucket (below bucket 0 or above n-1) is an
+  unsupported move: no joint moves (``move`` says so, ``supported`` gives the mask of the 80).
 - ZMP (eq. 8-9): zmp = p - z_h / g * p'' for the projection p of the centre of mass and its horizontal
   acceleration p''. The reward term is positive inside the stance foot's support rectangle, more the
   deeper inside (the distance to its nearest edge over the half-size of the rectangle's short side, in
@@ -70,16 +73,21 @@ class JointBuckets:
         raw = np.floor((np.asarray(angles_rad, dtype=np.float64) - self.lower) / self.width)
         return np.clip(raw, 0, self.n - 1).astype(np.int64)
 
-    def centre(self, buckets: np.ndarray) -> np.ndarray:
-        """The angle at the middle of each bucket: where a move sends the joint."""
-        return self.lower + (np.asarray(buckets, dtype=np.float64) + 0.5) * self.width
-
-    def apply(self, buckets: np.ndarray, action: KickAction) -> tuple[np.ndarray, bool]:
-        """The buckets after ``action`` and whether it was supported (an unsupported move changes nothing)."""
-        moved = np.asarray(buckets, dtype=np.int64) + action.deltas()
+    def move(self, targets_rad: np.ndarray, action: KickAction) -> tuple[np.ndarray, bool]:
+        """The commanded angles after ``action`` and whether it was supported (if not, nothing moves)."""
+        targets = np.asarray(targets_rad, dtype=np.float64)
+        deltas = action.deltas()
+        moved = self.index(targets) + deltas
         if np.any(moved < 0) or np.any(moved > self.n - 1):
-            return np.asarray(buckets, dtype=np.int64).copy(), False
-        return moved, True
+            return targets.copy(), False
+        return np.clip(targets + deltas * self.width, self.lower, self.upper), True
+
+    def supported(self, targets_rad: np.ndarray) -> np.ndarray:
+        """Which of the 80 actions are supported from the commanded angles ``targets_rad`` (bool mask)."""
+        index = self.index(targets_rad)
+        can_up, can_down = index < self.n - 1, index > 0
+        allowed = {1: can_up, -1: can_down}
+        return np.array([allowed[a.first_step][a.first] and allowed[a.second_step][a.second] for a in KICK_ACTIONS])
 
 
 def zmp_xy(com_xy: np.ndarray, com_acceleration_xy: np.ndarray, com_height_m: float) -> np.ndarray:

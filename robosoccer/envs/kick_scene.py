@@ -1,0 +1,130 @@
+"""The kick scene of Claes 2009: one NAO, a ball and the field, and the scripted kick's balance phase.
+
+The robot faces the goal at negative x with the ball in front of its left foot (``KickEnvConfig``).
+``start`` brings the world to the moment the learner takes over: the robot placed in the ready pose,
+then the first ``balance_keyframes`` keyframes of ``kick_left`` played on the full dynamics, weight on
+the right foot. Without start noise every episode begins in that same state, as the paper's did
+(Webots reset the robot to one position); the state is then simulated once and restored from a
+PyBullet snapshot afterwards (bodies are never reloaded, and a restored world steps exactly like the
+one that was saved).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from robosoccer.config import KickEnvConfig
+from robosoccer.rules.referee import Referee
+from robosoccer.sim.ball import Ball
+from robosoccer.sim.field import BALL_RADIUS_M, PENALTY_MARK_X_M, Field
+from robosoccer.sim.motions import Motion, MotionPlayer, load_motion
+from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, Nao
+from robosoccer.sim.world import PHYSICS_HZ, World
+
+BALANCE_HZ = 60  # the scripted kick's control rate (the skill bench's and the penalty env's)
+STANCE_FOOT = "r_foot"
+
+
+def balance_motion(keyframes: int) -> Motion:
+    """The first ``keyframes`` keyframes of kick_left: the weight shift onto the right foot."""
+    kick = load_motion("kick_left")
+    if not 1 <= keyframes < len(kick.keyframes):
+        raise ValueError(f"balance_keyframes must lie in [1, {len(kick.keyframes) - 1}], got {keyframes}")
+    return Motion("kick_left_balance", kick.keyframes[:keyframes], kick.interpolation,
+                  f"the first {keyframes} keyframes of kick_left")
+
+
+def ball_spot_xy(spot: str) -> tuple[float, float]:
+    """The field point of a named ball spot: the centre spot (the paper's) or the penalty mark."""
+    if spot == "centre":
+        return (0.0, 0.0)
+    if spot == "penalty_mark":
+        return (PENALTY_MARK_X_M, 0.0)
+    raise ValueError(f"ball_spot must be 'centre' or 'penalty_mark', got {spot!r}")
+
+
+def robot_start(ball_xy: tuple[float, float], behind_m: float, right_m: float, yaw_rad: float = math.pi):
+    """The torso's (x, y) for a robot heading ``yaw_rad`` with the ball ``behind_m`` ahead of its torso
+    and ``right_m`` to its left (it stands that far to the ball's right)."""
+    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
+    return (ball_xy[0] - (c * behind_m - s * right_m), ball_xy[1] - (s * behind_m + c * right_m))
+
+
+class KickScene:
+    def __init__(self, config: KickEnvConfig) -> None:
+        self.config = config
+        self.world = World()
+        self.client = self.world.client
+        self.field = Field(self.client)
+        self.ball = Ball(self.client)
+        self.ball_start_xy = ball_spot_xy(config.ball_spot)
+        self.robot_xy = robot_start(self.ball_start_xy, config.robot_behind_m, config.robot_right_m)
+        self.robot = Nao(self.client, self.field.ground_id, position=(*self.robot_xy, 0.0), yaw_rad=math.pi)
+        self.referee = Referee(self.field.goal, config.referee)
+        self._loaded = self.client.saveState()
+        self._balanced: tuple[int, np.ndarray, np.ndarray] | None = None
+        self._balance = balance_motion(config.balance_keyframes)
+        self.targets = STAND_POSE_ARRAY.copy()
+        self.physics_steps = 0
+        self.ball_top_speed_mps = 0.0
+
+    @property
+    def time_s(self) -> float:
+        return self.physics_steps / PHYSICS_HZ
+
+    def start(self, rng: np.random.Generator) -> np.ndarray:
+        """Bring the world to the learner's start; returns the CoM velocity there (for the ZMP's
+        acceleration at the first decision)."""
+        noise = self.config.pose_noise_rad
+        if noise == 0.0 and self._balanced is not None:
+            state, targets, com_velocity = self._balanced
+            self.client.restoreState(stateId=state)
+            self.robot.set_asleep(False)
+            self.targets = targets.copy()
+            self.robot.set_targets(self.targets)
+            self._reset_counters()
+            return com_velocity.copy()
+        self.client.restoreState(stateId=self._loaded)
+        self.robot.set_asleep(False)
+        pose = STAND_POSE_ARRAY + (rng.uniform(-noise, noise, STAND_POSE_ARRAY.shape) if noise else 0.0)
+        self.robot.reset((*self.robot_xy, 0.0), math.pi, pose)
+        self.ball.reset((*self.ball_start_xy, BALL_RADIUS_M))
+        self.client.performCollisionDetection()
+        player = MotionPlayer()
+        player.start(self._balance, pose)
+        substeps = PHYSICS_HZ // BALANCE_HZ
+        while not player.done:
+            self.targets = player.step(1.0 / BALANCE_HZ)
+            self.robot.set_targets(self.targets)
+            for _ in range(substeps):
+                self.world.step()
+        com_velocity = self.robot.centre_of_mass_state()[1]
+        if noise == 0.0:
+            # Every episode, the first one too, then starts from the restored snapshot: a run resumed in
+            # a new process plays exactly as one that never stopped.
+            self._balanced = (self.client.saveState(), self.targets.copy(), com_velocity.copy())
+            return self.start(rng)
+        self._reset_counters()
+        return com_velocity
+
+    def _reset_counters(self) -> None:
+        self.physics_steps = 0
+        self.ball_top_speed_mps = 0.0
+        self.referee.reset()
+
+    def step(self) -> str | None:
+        """One physics step; the ball's top speed and the referee brought up to date. Returns the
+        referee's outcome once decided (goal, wide, short)."""
+        self.world.step()
+        self.physics_steps += 1
+        speed = math.hypot(*self.ball.velocity_tuple())
+        self.ball_top_speed_mps = max(self.ball_top_speed_mps, speed)
+        return self.referee.check(self.time_s, self.ball.position_tuple(), speed, keeper_touched=False)
+
+    def leg_indices(self, joints: tuple[str, ...]) -> np.ndarray:
+        return np.array([ACTUATED_JOINTS.index(name) for name in joints])
+
+    def close(self) -> None:
+        self.world.close()
