@@ -100,7 +100,7 @@ class PenaltyEnv(ParallelEnv):
         if self.action_mode == "skill":
             self.keeper_skills = skill_mode.KeeperSkills(self.scene.robots[KEEPER], self.control_dt_s)
             self.set_piece = skill_mode.StrikerSetPiece(
-                self.scene.robots[STRIKER], self.control_dt_s, config.kick_controller
+                self.scene.robots[STRIKER], self.control_dt_s, config.kick_controller, config.learned_kick
             )
         self.referee = Referee(self.scene.field.goal, config.referee)
         keeper = self.scene.robots[KEEPER]

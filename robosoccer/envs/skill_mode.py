@@ -11,7 +11,9 @@ Striker (``Box(3)``: aim, height, power, each in [-1, 1] or [0, 1]): only the ac
 counts, it is the set-up of a set piece. ``aim`` picks the target across the goal mouth (-1 the post at
 -y, +1 the post at +y), ``power`` the kick's power. The referee then places the striker at the matching
 approach pose behind the ball (the ball at its left foot, the robot facing the target) and it kicks
-with the kick controller chosen by ``kick_controller`` (``scripted``: the ``kick_left`` skill).
+with the kick controller chosen by ``kick_controller``: ``scripted`` (the ``kick_left`` skill) or
+``learned`` (a trained ``kick_q`` table replayed greedily, ``envs.learned_kick``; the striker then stands
+where that kick was learned relative to the ball, and ``power`` is not used).
 ``height`` is the requested shot height as a fraction of the crossbar; the scripted kick plays ground
 shots and does not use it (recorded in infos as requested, so a kick controller that can lift the
 ball can). After the kick the striker holds the ready pose and its actions are ignored.
@@ -59,7 +61,7 @@ KEEPER_SKILL = {
 STANDING_ONLY = {"strafe_left", "strafe_right", "forward", "backward", "dive_left", "dive_right"}
 LYING_ONLY = {"stand_up", "roll_left", "roll_right"}
 STAND_STILL_S = 0.25  # how long "stand still" holds before the keeper decides again
-KICK_CONTROLLERS = ("scripted",)
+KICK_CONTROLLERS = ("scripted", "learned")
 STRIKER_SETUP_FIELDS = ("aim", "height", "power")
 
 
@@ -149,12 +151,15 @@ def aim_target_y(aim: float) -> float:
     return float(aim) * GOAL_INNER_WIDTH_M / 2
 
 
-def approach_pose(ball_xy: np.ndarray, aim: float) -> tuple[float, float, float]:
-    """Where the striker stands for a left-foot kick towards the aimed point: (x, y, yaw)."""
+def approach_pose(
+    ball_xy: np.ndarray, aim: float, ball_offset: tuple[float, float] | None = None
+) -> tuple[float, float, float]:
+    """Where the striker stands for a left-foot kick towards the aimed point: (x, y, yaw). The ball
+    lies at ``ball_offset`` (forward, left) in its frame, by default where kick_left expects it."""
     target = np.array([GOAL_LINE_X_M, aim_target_y(aim)])
     direction = target - ball_xy
     yaw = math.atan2(direction[1], direction[0])
-    ball_forward, ball_left = ball_position_for_kick("left")
+    ball_forward, ball_left = ball_offset or ball_position_for_kick("left")
     c, s = math.cos(yaw), math.sin(yaw)
     # The ball lies at (ball_forward, ball_left) in the robot's frame: solve for the torso position.
     x = ball_xy[0] - (c * ball_forward - s * ball_left)
@@ -165,12 +170,17 @@ def approach_pose(ball_xy: np.ndarray, aim: float) -> tuple[float, float, float]
 class StrikerSetPiece:
     """Reads the set-up at the first step, places the striker, then plays the kick to its end."""
 
-    def __init__(self, robot: Nao, control_dt_s: float, kick_controller: str) -> None:
+    def __init__(self, robot: Nao, control_dt_s: float, kick_controller: str, learned_kick: str = "kick_q") -> None:
         if kick_controller not in KICK_CONTROLLERS:
             raise ValueError(f"kick_controller must be one of {KICK_CONTROLLERS}, got {kick_controller!r}")
         self.robot = robot
         self.dt = control_dt_s
         self.kick_controller = kick_controller
+        self.learned = None
+        if kick_controller == "learned":
+            from robosoccer.envs.learned_kick import LearnedKick
+
+            self.learned = LearnedKick.load(learned_kick, control_dt_s)
         self.player = MotionPlayer()
         self.setup: dict[str, float] | None = None
         self.targets = robot.joint_positions()
@@ -188,12 +198,23 @@ class StrikerSetPiece:
         if self.setup is None:
             aim, height, power = (float(v) for v in setup)
             self.setup = {"aim": aim, "height": height, "power": power}
-            x, y, yaw = approach_pose(ball_xy, aim)
+            offset = self.learned.ball_offset if self.learned is not None else None
+            x, y, yaw = approach_pose(ball_xy, aim, offset)
             self.robot.reset((x, y, 0.0), yaw, self.targets)
-            self.player.start(SKILLS["kick_left"].build(power=power), self.targets)
-        if not self.player.done:
+            if self.learned is not None:
+                self.learned.start(self.targets)
+            else:
+                self.player.start(SKILLS["kick_left"].build(power=power), self.targets)
+        if self.learned is not None:
+            if not self.learned.done:
+                self.targets = self.learned.step(self.robot)
+        elif not self.player.done:
             self.targets = self.player.step(self.dt)
         return self.targets
 
+    @property
+    def kicking(self) -> bool:
+        return not (self.learned.done if self.learned is not None else self.player.done)
+
     def info(self) -> dict[str, Any]:
-        return {"deciding": self.deciding, "setup": self.setup, "kicking": not self.player.done}
+        return {"deciding": self.deciding, "setup": self.setup, "kicking": self.setup is not None and self.kicking}

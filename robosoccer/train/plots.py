@@ -62,3 +62,30 @@ def learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 50)
     for axis in (left, right):
         axis.grid(alpha=0.3)
     return save_figure(fig, png_path)
+
+
+def kick_learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 30) -> Path:
+    """A kick run: the reward per episode and its moving average; how episodes ended (moving rates)."""
+    with Path(csv_path).open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    plt = _pyplot()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6))
+    episodes = [int(r["episode"]) for r in rows]
+    rewards = [float(r["reward"]) for r in rows]
+    left.plot(episodes, rewards, color="tab:blue", alpha=0.25, lw=0.8, label="per episode")
+    left.plot(episodes, moving_average(rewards, window), color="tab:blue", label=f"moving average of {window}")
+    left.set(xlabel="episode", ylabel="reward (claes2009)", title=title)
+    left.legend(loc="lower right", fontsize=8)
+    for outcome, colour in (("fallen", "tab:red"), ("goal", "tab:green"), ("short", "tab:gray"),
+                            ("wide", "tab:orange")):
+        share = [float(r["outcome"] == outcome) for r in rows]
+        right.plot(episodes, moving_average(share, window), color=colour, label=outcome)
+    distance = moving_average([float(r["ball_distance_m"]) for r in rows], window)
+    twin = right.twinx()
+    twin.plot(episodes, distance, color="black", ls="--", lw=1, label="ball distance (m)")
+    twin.set(ylabel="ball distance (m), moving average")
+    right.set(xlabel="episode", ylabel=f"share of the last {window} episodes", ylim=(0, 1), title="how episodes ended")
+    right.legend(loc="upper left", fontsize=8)
+    for axis in (left, right):
+        axis.grid(alpha=0.3)
+    return save_figure(fig, png_path)

@@ -1,0 +1,86 @@
+"""The learned kick as a kick controller: a trained ``kick_q`` table replayed greedily on a robot.
+
+It plays what ``robosoccer/Kick-v0`` trained it on, with that env's settings from the policy's card:
+the first ``balance_keyframes`` keyframes of kick_left (the weight onto the right foot), then
+``learner_steps`` decisions at ``decision_hz``, each reading the left leg's five measured angles into
+buckets, picking the greedy supported move for (buckets, t) and adding it to the commanded angles;
+then the targets hold. A state the table never saw has all moves tied and one is drawn at random from
+a Generator seeded at ``start`` (so a replay is repeatable).
+
+The robot must stand where the kick was learned relative to the ball: ``ball_offset`` gives it
+(forward, left) of the torso, from the card's ``robot_behind_m`` and ``robot_right_m``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from robosoccer.agents.kick_q import KickLearner
+from robosoccer.agents.policy_files import POLICY_DIR, PolicyFileError
+from robosoccer.envs.kick_scene import balance_motion
+from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS, JointBuckets
+from robosoccer.sim.motions import MotionPlayer
+from robosoccer.sim.nao import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao
+
+LEG = np.array([ACTUATED_JOINTS.index(name) for name in KICK_JOINTS])
+
+
+def learned_kick_path(name_or_path: str) -> Path:
+    """A policy name in ``policies/`` (``kick_q``) or a path to a ``.npz`` file."""
+    if name_or_path.endswith(".npz"):
+        return Path(name_or_path)
+    return POLICY_DIR / f"{name_or_path}.npz"
+
+
+class LearnedKick:
+    def __init__(self, learner: KickLearner, control_dt_s: float) -> None:
+        env = learner.env_settings
+        control_hz = round(1.0 / control_dt_s)
+        if control_hz % env.decision_hz:
+            raise PolicyFileError(
+                f"the learned kick decides at {env.decision_hz} Hz, which must divide the env's control rate "
+                f"({control_hz} Hz)"
+            )
+        self.learner = learner
+        self.dt = control_dt_s
+        self.every = control_hz // env.decision_hz
+        self.steps = env.learner_steps
+        self.buckets = JointBuckets(ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG], env.buckets)
+        self.balance = balance_motion(env.balance_keyframes)
+        self.ball_offset = (env.robot_behind_m, -env.robot_right_m)  # the ball in the robot's frame
+        self.player = MotionPlayer()
+        self.cycle = 0
+        self.t = 0
+
+    @classmethod
+    def load(cls, name_or_path: str, control_dt_s: float) -> LearnedKick:
+        return cls(KickLearner.load(learned_kick_path(name_or_path)), control_dt_s)
+
+    def start(self, targets: np.ndarray, seed: int = 0) -> None:
+        self.player.start(self.balance, targets)
+        self.targets = np.asarray(targets, dtype=np.float64).copy()
+        self.rng = np.random.default_rng(seed)
+        self.cycle = 0
+        self.t = 0
+
+    @property
+    def done(self) -> bool:
+        return self.player.done and self.t >= self.steps
+
+    def step(self, robot: Nao) -> np.ndarray:
+        """The targets for the next control step."""
+        if not self.player.done:
+            self.targets = self.player.step(self.dt)
+            if self.player.done:
+                self.leg_targets = self.targets[LEG].copy()
+            return self.targets
+        if self.t < self.steps and self.cycle % self.every == 0:
+            state = (*self.buckets.index(robot.joint_positions()[LEG]), self.t)
+            action = self.learner.greedy(state, self.buckets.supported(self.leg_targets), self.rng)
+            self.leg_targets, _ = self.buckets.move(self.leg_targets, KICK_ACTIONS[action])
+            self.targets[LEG] = self.leg_targets
+            self.t += 1
+        self.cycle += 1
+        return self.targets

@@ -1,0 +1,154 @@
+"""``robosoccer train kick``: one learned kick (Claes 2009) trained in ``robosoccer/Kick-v0``.
+
+The run directory gets, as it goes: ``checkpoint/kick_q.npz`` (the table with its visit counts, and
+its card), rewritten atomically every ``checkpoint_every`` episodes; ``kick_q.npz`` + ``kick_q.json``,
+the policy as of the latest checkpoint; ``episodes.csv``, one row per episode (reward and each of its
+terms, outcome, the ball's top speed, distance and straightness, epsilon), flushed as it is written;
+``progress.json`` (episodes done, the wall time they took, the config); and at the end ``learning_curve.png``.
+
+Seeds: episode ``i`` explores with ``default_rng([seed, i])`` and resets the env with
+``episode_seed(seed, i)``, so a run resumed from its last checkpoint (rerun the same command in the
+same directory: rows after the checkpoint are dropped and replayed) ends exactly as an uninterrupted
+one. Ctrl-C lets the episode in play finish, writes a checkpoint and stops.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from robosoccer.agents.kick_q import KickEpisode, KickLearner
+from robosoccer.agents.policy_files import write_atomically
+from robosoccer.config import KickTrainConfig
+from robosoccer.envs.kick import TERMS, KickEnv
+from robosoccer.learning.qtable import QTable, QTableError
+from robosoccer.train.drill import episode_seed
+from robosoccer.train.runs import RunDirError, read_rows, stop_on_sigint
+
+CSV_FIELDS = ("episode", "reward", "steps", "outcome", "ball_top_speed_mps", "ball_distance_m", "straightness",
+              *(f"reward_{term}" for term in TERMS), "epsilon", "goals_so_far", "falls_so_far", "states")
+POLICY_NAME = "kick_q.npz"
+
+
+@dataclass
+class KickTrainSummary:
+    episodes: int
+    goals: int
+    falls: int
+    policy_path: Path
+    csv_path: Path
+    curve_path: Path | None
+    interrupted: bool = False
+
+
+def _checkpoint_path(run_dir: Path) -> Path:
+    return run_dir / "checkpoint" / POLICY_NAME
+
+
+def _card(config: KickTrainConfig, episodes: int, rows: list[dict]) -> dict:
+    recent = rows[-50:]
+    return {
+        "training": config.model_dump(mode="json"), "seed": config.seed, "episodes": episodes,
+        "mean_reward_last_50": float(np.mean([float(r["reward"]) for r in recent])) if recent else None,
+        "goal_rate_last_50": float(np.mean([r["outcome"] == "goal" for r in recent])) if recent else None,
+    }
+
+
+def _resume(run_dir: Path, config: KickTrainConfig) -> tuple[KickLearner, int, float]:
+    learner = KickLearner(config.learner, env_settings=config.env)
+    progress_path = run_dir / "progress.json"
+    if not progress_path.exists():
+        return learner, 0, 0.0
+    try:
+        progress = json.loads(progress_path.read_text())
+        saved_config, done = dict(progress["config"]), int(progress["episodes_done"])
+        wall_s = float(progress.get("wall_s", 0.0))
+    except (ValueError, KeyError, TypeError) as error:
+        raise RunDirError(f"{progress_path}: damaged ({error}); delete the run directory to start afresh") from None
+    saved_config.pop("episodes", None)  # the same run may be extended to more episodes
+    if saved_config != config.model_dump(mode="json", exclude={"episodes"}):
+        raise RunDirError(f"{run_dir} holds a run with another config: pick a new --out directory or delete it")
+    if done:
+        try:
+            learner.table = QTable.load(_checkpoint_path(run_dir), n_actions=learner.table.n_actions)
+        except QTableError as error:
+            raise RunDirError(f"{error}; delete the run directory to start afresh") from None
+    return learner, done, wall_s
+
+
+def _checkpoint(learner: KickLearner, run_dir: Path, config: KickTrainConfig, done: int, rows: list[dict],
+                wall_s: float) -> None:
+    card = _card(config, done, rows)
+    learner.save(_checkpoint_path(run_dir), **card)
+    learner.save(run_dir / POLICY_NAME, **card)
+    progress = {"episodes_done": done, "wall_s": round(wall_s, 2), "config": config.model_dump(mode="json")}
+    write_atomically(run_dir / "progress.json", (json.dumps(progress, indent=2) + "\n").encode())
+
+
+def train_kick(
+    config: KickTrainConfig,
+    run_dir: str | Path,
+    progress: bool = True,
+    on_episode: Callable[[KickEpisode], None] | None = None,
+) -> KickTrainSummary:
+    """Train (or resume training) in ``run_dir``; returns where everything went."""
+    from tqdm import tqdm
+
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    learner, done, wall_before_s = _resume(run_dir, config)
+    started = time.perf_counter()
+    csv_path = run_dir / "episodes.csv"
+    rows = read_rows(csv_path, done)
+    goals = sum(r["outcome"] == "goal" for r in rows)
+    falls = sum(r["outcome"] == "fallen" for r in rows)
+    env = KickEnv(config.env)
+    interrupted = False
+    episode = done
+    with csv_path.open("w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=CSV_FIELDS)
+        writer.writeheader()
+        writer.writerows(rows)
+        handle.flush()
+        bar = tqdm(total=config.episodes, initial=done, desc="train kick_q", unit="episode",
+                   disable=not progress, dynamic_ncols=True)
+        try:
+            with stop_on_sigint() as stop:
+                while episode < config.episodes and not stop.requested:
+                    result = learner.run_episode(env, np.random.default_rng([config.seed, episode]), episode,
+                                                 seed=episode_seed(config.seed, episode))
+                    episode += 1
+                    goals += result.outcome == "goal"
+                    falls += result.outcome == "fallen"
+                    row = {**result.row(), "episode": episode, "goals_so_far": goals, "falls_so_far": falls,
+                           "states": len(learner.table)}
+                    writer.writerow(row)
+                    handle.flush()
+                    rows.append(row)
+                    if on_episode is not None:
+                        on_episode(result)
+                    bar.update(1)
+                    bar.set_postfix(reward=f"{result.reward:.0f}", goals=goals, falls=falls)
+                    if episode % config.checkpoint_every == 0 or episode == config.episodes:
+                        _checkpoint(learner, run_dir, config, episode, rows,
+                                    wall_before_s + time.perf_counter() - started)
+                if stop.requested and episode < config.episodes:
+                    interrupted = True
+                    _checkpoint(learner, run_dir, config, episode, rows,
+                                    wall_before_s + time.perf_counter() - started)
+                    bar.write(f"stopped after {episode} episodes: checkpoint in {run_dir}; run again to resume")
+        finally:
+            bar.close()
+            env.close()
+    curve = None
+    if not interrupted:
+        from robosoccer.train.plots import kick_learning_curve
+
+        curve = kick_learning_curve(csv_path, run_dir / "learning_curve.png", "kick_q training")
+    return KickTrainSummary(episode, goals, falls, run_dir / POLICY_NAME, csv_path, curve, interrupted)
