@@ -29,17 +29,18 @@ def main() -> int:
     for agent, loader in (("keeper_q", QKeeper), ("keeper_dqn", DQNKeeper)):
         run = args.experiment / f"b_{args.perception}_{agent}"
         keeper = loader.load(policy_path(run, agent))
-        evaluation = {
-            perception: {k: entries[agent][k] for k in ("shots", "goals", "on_target", "save_rate", "ci95", "outcomes")}
-            for perception, entries in results["evaluation"].items()
-        }
+        # The evaluation of this very keeper: the one trained (and evaluated) with this perception.
+        entry = results["evaluation"][args.perception][agent]
+        evaluation = {k: entry[k] for k in ("shots", "goals", "on_target", "save_rate", "ci95", "outcomes")}
         target = POLICY_DIR / policy_path(run, agent).name
-        card = {k: v for k, v in keeper.card.items() if k not in ("policy", "card_format", "weights", "learner")}
+        written_by_save = ("policy", "card_format", "weights", "learner", "features")
+        card = {k: v for k, v in keeper.card.items() if k not in written_by_save}
         keeper.save(target, **card, trained_with_perception=args.perception,
-                    evaluation={"experiment": "fossel2010", "shot_seed": results["seeds"]["eval_shots"],
-                                "env_seed": results["seeds"]["eval_envs"], **evaluation})
-        rates = ", ".join(f"{p} {100 * e['save_rate']:.1f}%" for p, e in evaluation.items())
-        print(f"{target.relative_to(REPO)}: {card.get('episodes')} training shots, save rate on target {rates}")
+                    evaluation={"experiment": "fossel2010", "perception": args.perception,
+                                "shot_seed": results["seeds"]["eval_shots"], "env_seed": results["seeds"]["eval_envs"],
+                                **evaluation})
+        print(f"{target.relative_to(REPO)}: checkpoint at {card.get('episodes')} training shots, save rate on "
+              f"target {100 * evaluation['save_rate']:.1f}% ({args.perception} perception)")
     return 0
 
 

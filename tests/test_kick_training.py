@@ -99,7 +99,7 @@ def test_small_claes2009_grid_in_two_workers_and_its_report(tmp_path):
     again = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=120)
     assert again.returncode == 0 and json.loads((out / "results.json").read_text()) == results
     timings = json.loads((out / "timing.json").read_text())
-    assert [t["runs"] for t in timings] == [8, 0]
+    assert [t["runs"] for t in timings] == [8]  # the rerun ran nothing and added no timing
 
 
 @pytest.mark.slow

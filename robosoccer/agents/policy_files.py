@@ -21,10 +21,18 @@ class PolicyFileError(ValueError):
     """A policy file that is missing, damaged or does not fit; the message says what to do."""
 
 
+def readable_by_all(path: str | Path) -> None:
+    """Give a file made by mkstemp (owner-only, 0600) the usual mode of a new file (0666 less the umask)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(path, 0o666 & ~umask)
+
+
 def write_atomically(path: Path, data: bytes) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+    readable_by_all(tmp)
     try:
         with os.fdopen(fd, "wb") as handle:
             handle.write(data)

@@ -124,6 +124,9 @@ class QTable:
         }
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp.npz")
         os.close(fd)
+        umask = os.umask(0)  # mkstemp makes the file owner-only: give it a new file's usual mode
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         try:
             np.savez(tmp, **arrays)
             os.replace(tmp, path)

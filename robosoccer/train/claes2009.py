@@ -191,7 +191,8 @@ def run_experiment(config: Claes2009Config, out: str | Path, workers: int = 1, p
     summary = summarise(config, out, jobs)
     timing_path = out / "timing.json"
     timings = json.loads(timing_path.read_text()) if timing_path.exists() else []
-    timings.append({"workers": workers, "runs": ran, "wall_s": round(elapsed, 1)})
-    write_atomically(timing_path, (json.dumps(timings, indent=2) + "\n").encode())
+    if ran:
+        timings.append({"workers": workers, "runs": ran, "wall_s": round(elapsed, 1)})
+        write_atomically(timing_path, (json.dumps(timings, indent=2) + "\n").encode())
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())
     return write_report(config, out, summary, timings, command)

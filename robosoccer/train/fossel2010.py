@@ -148,7 +148,8 @@ def _evaluate(payload: dict[str, Any]) -> None:
     write_atomically(Path(payload["file"]), json.dumps(rows).encode())
 
 
-def run_jobs(trainings: list[Job], evaluations: dict[str, list[Job]], workers: int, progress: bool) -> None:
+def run_jobs(trainings: list[Job], evaluations: dict[str, list[Job]], workers: int, progress: bool) -> int:
+    """Run every job not yet on disk, each evaluation after the training it needs; returns the shots run."""
     from tqdm import tqdm
 
     pending_trainings = [j for j in trainings if not _done(j)]
@@ -167,7 +168,7 @@ def run_jobs(trainings: list[Job], evaluations: dict[str, list[Job]], workers: i
                 run_job(job)
                 bar.update(job.units)
                 queue += waiting.pop(job.name, [])
-            return
+            return total
         with ProcessPoolExecutor(max_workers=workers) as pool:
             running: dict[Future, Job] = {pool.submit(run_job, j): j for j in pending_trainings + ready}
             while running:
@@ -179,6 +180,7 @@ def run_jobs(trainings: list[Job], evaluations: dict[str, list[Job]], workers: i
                     bar.set_postfix_str(job.name)
                     for follower in waiting.pop(job.name, []):
                         running[pool.submit(run_job, follower)] = follower
+        return total
     finally:
         bar.close()
 
@@ -252,10 +254,15 @@ def run_fossel2010(config: Fossel2010Config, out: str | Path, workers: int = 1, 
     write_atomically(config_path, text.encode())
     started = time.monotonic()
     trainings, evaluations = plan(config, out)
-    run_jobs(trainings, evaluations, workers, progress)
+    shots = run_jobs(trainings, evaluations, workers, progress)
+    timing_path = out / "timing.json"
+    timings = json.loads(timing_path.read_text()) if timing_path.exists() else []
+    if shots:
+        timings.append({"workers": workers, "shots": shots, "wall_s": round(time.monotonic() - started, 1)})
+        write_atomically(timing_path, (json.dumps(timings, indent=2) + "\n").encode())
     summary = summarise(config, out)
     figures(summary, out)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())
     report = out / "report.md"
-    write_atomically(report, markdown(config, summary, command, time.monotonic() - started).encode())
+    write_atomically(report, markdown(config, summary, command, timings).encode())
     return report

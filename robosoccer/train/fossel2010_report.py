@@ -106,14 +106,16 @@ def findings(summary: dict[str, Any]) -> list[str]:
     return lines
 
 
-def markdown(config: Fossel2010Config, summary: dict[str, Any], command: str, wall_s: float) -> str:
+def markdown(config: Fossel2010Config, summary: dict[str, Any], command: str, timings: list[dict[str, Any]]) -> str:
     compare, evaluation = summary["compare"], summary["evaluation"]
     shots = config.env.shots
     lines = [
         "# Fossel 2010 reproduced: Q-learning, hard-coded and DQN goalkeepers",
         "",
-        f"Command: `{command}`; wall time {wall_s / 60:.1f} min on this machine (this run's part, "
-        "jobs already on disk are not rerun).",
+        f"Command: `{command}`. Wall time on this machine, by invocation (a rerun skips the jobs already on "
+        "disk): " + "; ".join(
+            f"{t['shots']} shots with {t['workers']} worker(s) in {t['wall_s'] / 60:.1f} min" if t.get("wall_s")
+            is not None else f"{t.get('note', 'not recorded')}" for t in timings) + ".",
         "",
         "Shots: launched along the ground from the penalty mark plus an offset "
         f"(x {shots.start_x_m.low:+.2f}..{shots.start_x_m.high:+.2f} m, y {shots.start_y_m.low:+.2f}.."

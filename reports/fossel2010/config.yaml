@@ -1,0 +1,134 @@
+seed: 2010
+compare_shots: 100
+compare_runs: 5
+train_episodes: 1000
+dqn_episodes: 1000
+eval_shots: 400
+eval_chunk: 50
+validation_shots: 50
+validation_every: 100
+perceptions:
+- truth
+- noisy
+max_cycles: 240
+env:
+  action_mode: skill
+  kick_controller: scripted
+  learned_kick: kick_q
+  shooter: launcher
+  reward_profile: fossel2010
+  perception:
+    mode: truth
+    sample_hz: 30
+    track_baseline_s: 0.2
+    noisy:
+      distance_noise_base_m: 0.02
+      distance_noise_fraction: 0.05
+      angle_noise_deg: 2.0
+      drop_base: 0.05
+      drop_per_m: 0.05
+      drop_max: 0.5
+      max_range_m: 6.0
+    camera:
+      width_px: 160
+      height_px: 120
+  shots:
+    start_x_m:
+      low: -0.2
+      high: 0.2
+    start_y_m:
+      low: -0.3
+      high: 0.3
+    target_y_m:
+      low: -0.95
+      high: 0.95
+    speed_mps:
+      low: 0.8
+      high: 1.8
+  control_hz: 60
+  max_cycles: 900
+  start:
+    ball_x_m:
+      low: -0.02
+      high: 0.02
+    ball_y_m:
+      low: -0.02
+      high: 0.02
+    striker_behind_m:
+      low: 0.16
+      high: 0.175
+    striker_ball_left_m:
+      low: 0.045
+      high: 0.055
+    striker_yaw_rad:
+      low: -0.05
+      high: 0.05
+    keeper_forward_m:
+      low: 0.12
+      high: 0.15
+    keeper_y_m:
+      low: -0.15
+      high: 0.15
+    keeper_yaw_rad:
+      low: -0.05
+      high: 0.05
+  referee:
+    moving_speed_mps: 0.1
+    stop_speed_mps: 0.03
+    stop_time_s: 0.5
+  render:
+    width_px: 320
+    height_px: 240
+q:
+  alpha: 0.5
+  gamma: 0.5
+  alpha_schedule: constant
+  selection: softmax
+  epsilon: 0.1
+  tau: 0.5
+  hold_until_state_changes: true
+  state:
+    field_depth_edges_m:
+    - 0.4
+    - 0.8
+    - 1.2
+    field_lateral_edges_m:
+    - -0.4
+    - 0.4
+    speed_edges_mps:
+    - 0.3
+    - 0.9
+    - 1.4
+    impact_edges_m:
+    - -0.9
+    - -0.35
+    - -0.12
+    - 0.12
+    - 0.35
+    - 0.9
+dqn:
+  hidden:
+  - 64
+  - 64
+  gamma: 0.98
+  n_step: 8
+  learning_rate: 0.001
+  batch_size: 64
+  replay_capacity: 20000
+  learn_starts: 200
+  updates_per_decision: 4
+  target_sync_updates: 250
+  epsilon_start: 0.5
+  epsilon_end: 0.02
+  epsilon_decay_episodes: 400
+  reward_scale: 0.01
+rules:
+  impact_margin_m: 0.15
+  min_speed_mps: 0.25
+  act_distance_m: 2.0
+  dive_time_s: 0.9
+  hold_half_width_m: 0.12
+  hold_time_s: 5.0
+  penalty_box_depth_m: 0.6
+  clear_reach_m: 0.3
+  home_tolerance_m: 0.15
