@@ -330,14 +330,18 @@ class KickRewardConfig(StrictModel):
     the foot: ``speed_weight`` times its top speed (m/s) times the straightness (the cosine of its
     direction's error from the line to the goal's centre, 0 when it goes sideways or back). At the end:
     ``fall_penalty`` if the robot fell, ``goal_bonus`` for a goal.
+
+    The scale puts an episode's reward in the hundreds, as in the paper's Table 1 (the scripted kick's
+    motion earns about 600: 45 steps of ZMP mostly inside, a 2.2 m/s straight shot). The scale matters
+    for softmax only: with tau = 1, it sets how greedy the selection is.
     """
 
-    zmp_inside_scale: float = Field(1.0, ge=0)
-    zmp_outside_penalty: float = Field(-5.0, le=0)
-    unsupported_penalty: float = Field(-1.0, le=0)
-    fall_penalty: float = Field(-100.0, le=0)
-    speed_weight: float = Field(50.0, ge=0, description="reward per m/s of the ball's top speed, times straightness")
-    goal_bonus: float = Field(200.0, ge=0)
+    zmp_inside_scale: float = Field(5.0, ge=0)
+    zmp_outside_penalty: float = Field(-25.0, le=0)
+    unsupported_penalty: float = Field(-5.0, le=0)
+    fall_penalty: float = Field(-500.0, le=0)
+    speed_weight: float = Field(250.0, ge=0, description="reward per m/s of the ball's top speed, times straightness")
+    goal_bonus: float = Field(1000.0, ge=0)
 
 
 class KickEnvConfig(StrictModel):
@@ -398,6 +402,11 @@ class KickTrainConfig(StrictModel):
     episodes: int = Field(400, ge=1)
     seed: int = Field(0, ge=0, description="the learner's exploration (and the start noise, if any)")
     checkpoint_every: int = Field(25, ge=1, description="episodes between checkpoints")
+    validation_episodes: int = Field(
+        0, ge=0, description="greedy replays per check; the policy is the best checked checkpoint (0: the latest)"
+    )
+    validation_every: int = Field(25, ge=1, description="episodes between validation checks")
+    validation_seed: int = Field(7, ge=0, description="seeds the replays' tie-breaking (and start noise)")
     env: KickEnvConfig = KickEnvConfig()
     learner: KickLearnerConfig = KickLearnerConfig()
 

@@ -80,7 +80,8 @@ class KickLearner:
         return selection.epsilon_greedy(values, self.epsilon(episode), rng, mask)
 
     def greedy(self, state: tuple[int, ...], mask: np.ndarray | None, rng: np.random.Generator) -> int:
-        return selection.greedy(self.table.values(state), rng, mask)
+        """The best supported move (ties at random); reading the table does not grow it."""
+        return selection.greedy(self.table.peek(state), rng, mask)
 
     def run_episode(self, env, rng: np.random.Generator, episode: int, learn: bool = True,
                     seed: int | None = None) -> KickEpisode:

@@ -86,12 +86,7 @@ class KickScene:
             self.robot.set_targets(self.targets)
             self._reset_counters()
             return com_velocity.copy()
-        self.client.restoreState(stateId=self._loaded)
-        self.robot.set_asleep(False)
-        pose = STAND_POSE_ARRAY + (rng.uniform(-noise, noise, STAND_POSE_ARRAY.shape) if noise else 0.0)
-        self.robot.reset((*self.robot_xy, 0.0), math.pi, pose)
-        self.ball.reset((*self.ball_start_xy, BALL_RADIUS_M))
-        self.client.performCollisionDetection()
+        pose = self.place(rng)
         player = MotionPlayer()
         player.start(self._balance, pose)
         substeps = PHYSICS_HZ // BALANCE_HZ
@@ -108,6 +103,20 @@ class KickScene:
             return self.start(rng)
         self._reset_counters()
         return com_velocity
+
+    def place(self, rng: np.random.Generator) -> np.ndarray:
+        """The world as loaded, the ball on its spot and the robot at its place in the ready pose (with
+        ``pose_noise_rad`` per joint); returns that pose."""
+        noise = self.config.pose_noise_rad
+        self.client.restoreState(stateId=self._loaded)
+        self.robot.set_asleep(False)
+        pose = STAND_POSE_ARRAY + (rng.uniform(-noise, noise, STAND_POSE_ARRAY.shape) if noise else 0.0)
+        self.robot.reset((*self.robot_xy, 0.0), math.pi, pose)
+        self.ball.reset((*self.ball_start_xy, BALL_RADIUS_M))
+        self.client.performCollisionDetection()
+        self.targets = np.asarray(pose, dtype=np.float64).copy()
+        self._reset_counters()
+        return pose
 
     def _reset_counters(self) -> None:
         self.physics_steps = 0

@@ -51,6 +51,11 @@ class QTable:
             row = self._values[key] = np.zeros(self.n_actions)
         return row
 
+    def peek(self, state: Iterable[int]) -> np.ndarray:
+        """The action values of ``state`` without adding a row for it (zeros if it has none; a copy)."""
+        row = self._values.get(tuple(int(s) for s in state))
+        return np.zeros(self.n_actions) if row is None else row.copy()
+
     def states(self) -> list[State]:
         """Every state that has a row, in the order they were first read."""
         return list(self._values)

@@ -85,6 +85,13 @@ def kick_learning_curve(csv_path: Path, png_path: Path, title: str, window: int 
     twin.plot(episodes, distance, color="black", ls="--", lw=1, label="ball distance (m)")
     twin.set(ylabel="ball distance (m), moving average")
     right.set(xlabel="episode", ylabel=f"share of the last {window} episodes", ylim=(0, 1), title="how episodes ended")
+    validation_csv = Path(csv_path).parent / "validation.csv"
+    if validation_csv.exists():
+        with validation_csv.open(newline="") as handle:
+            checks = list(csv.DictReader(handle))
+        left.plot([int(c["episode"]) for c in checks], [float(c["mean_reward"]) for c in checks], "o-",
+                  color="tab:green", ms=3, label="greedy replay (validation)")
+        left.legend(loc="lower right", fontsize=8)
     right.legend(loc="upper left", fontsize=8)
     for axis in (left, right):
         axis.grid(alpha=0.3)
