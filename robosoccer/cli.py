@@ -42,6 +42,9 @@ def build_parser() -> argparse.ArgumentParser:
     play.add_argument("--keeper", default=ROLE_DEFAULTS[KEEPER], choices=keepers,
                       help=f"keeper policy (default {ROLE_DEFAULTS[KEEPER]})")
     play.add_argument("--config", help="YAML file with the env settings (PenaltyEnvConfig)")
+    play.add_argument("--kick", choices=("scripted", "learned"),
+                      help="the striker's kick in skill mode: kick_left, or the learned kick of policies/kick_q.npz "
+                           "(default: the config's kick_controller, scripted)")
     play.add_argument("--max-cycles", type=_positive_int, help="control steps before a timeout")
 
     train = commands.add_parser("train", help="train a policy", description="Train a policy from a YAML config.")
@@ -96,6 +99,8 @@ def _play(args: argparse.Namespace) -> int:
     from robosoccer.sim.scene import KEEPER, STRIKER
 
     config = load_yaml(args.config, PenaltyEnvConfig) if args.config else PenaltyEnvConfig()
+    if args.kick:
+        config = config.model_copy(update={"kick_controller": args.kick})
     mode = action_mode_for(args.striker, args.keeper)
     env = PenaltyEnv(config=config, max_cycles=args.max_cycles, action_mode=mode)
     try:

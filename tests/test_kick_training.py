@@ -121,3 +121,31 @@ def test_the_learned_kick_plays_as_the_strikers_kick_controller(tmp_path):
     missing = PenaltyEnvConfig(action_mode="skill", kick_controller="learned", learned_kick=str(tmp_path / "no.npz"))
     with pytest.raises(ValueError, match="no such Q-table"):
         PenaltyEnv(missing)
+
+
+@pytest.mark.slow
+def test_validation_keeps_the_checkpoint_whose_greedy_replays_did_best(tmp_path):
+    config = tiny(6, validation_episodes=1, validation_every=3, learner={"selection": "epsilon_greedy"})
+    summary = train_kick(config, tmp_path / "run", progress=False)
+    with (tmp_path / "run" / "validation.csv").open() as handle:
+        checks = list(csv.DictReader(handle))
+    assert [int(c["episode"]) for c in checks] == [3, 6]
+    best = max(checks, key=lambda c: float(c["mean_reward"]))
+    card = json.loads(summary.policy_path.with_suffix(".json").read_text())
+    assert card["episodes"] == int(best["episode"]) and card["validation"]["episode"] == int(best["episode"])
+    assert card["validation"]["mean_reward"] == pytest.approx(float(best["mean_reward"]), abs=1e-3)
+
+
+@pytest.mark.slow
+def test_the_kick_comparison_plays_both_kicks_from_the_same_start(tmp_path):
+    from robosoccer.train.kick_compare import compare_kicks, summary
+
+    policy = train_kick(tiny(2), tmp_path / "run", progress=False).policy_path
+    results = compare_kicks(str(policy), trials=2, seed=4)
+    assert [(r.controller, r.trial) for r in results] == [("scripted", 0), ("learned", 0), ("scripted", 1),
+                                                          ("learned", 1)]
+    table = summary(results)
+    # The scripted kick from the penalty mark scores (the skill's own promise: at least 3 m, within 10 deg).
+    assert table["scripted"]["goals"] == 2 and table["scripted"]["falls"] == 0
+    assert table["learned"]["trials"] == 2
+    assert all(r.outcome in {"goal", "wide", "short", "timeout"} for r in results)
