@@ -62,8 +62,8 @@ def main() -> int:
         "# The learned kick against the scripted kick, on an empty goal",
         "",
         f"Command: `python scripts/ship_kick.py --run {args.run} --trials {args.trials} --seed {args.seed}` "
-        f"({wall_s / 60:.1f} min). The learned kick: `{policy}`, trained {card['episodes']} episodes "
-        f"(seed {card['seed']}; {card['learner']['algorithm']}, {card['learner']['selection']}, alpha "
+        f"({wall_s / 60:.1f} min). The learned kick: `{policy}`, the checkpoint after {card['episodes']} of "
+        f"{card['training']['episodes']} training episodes (seed {card['seed']}; {card['learner']['algorithm']}, {card['learner']['selection']}, alpha "
         f"{card['learner']['alpha']} {card['learner']['alpha_schedule']}, gamma {card['learner']['gamma']})"
         + (f"; its greedy replays earned {validation['mean_reward']:.0f} on average at that checkpoint" if validation
            else "") + ".",
