@@ -35,7 +35,7 @@ import numpy as np
 from gymnasium import spaces
 
 from robosoccer.config import KickEnvConfig
-from robosoccer.envs.kick_scene import STANCE_FOOT, KickScene
+from robosoccer.envs.kick_scene import LEG, STANCE_FOOT, KickScene
 from robosoccer.envs.render import render_view
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS, JointBuckets, SupportRectangle, zmp_xy
 from robosoccer.sim.field import GOAL_LINE_X_M
@@ -43,7 +43,6 @@ from robosoccer.sim.nao import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
 from robosoccer.sim.world import PHYSICS_HZ
 
 FALLEN = "fallen"
-TIMEOUT = "timeout"
 TERMS = ("zmp", "unsupported", "fall", "shot", "goal")
 
 
@@ -59,7 +58,7 @@ class KickEnv(gymnasium.Env):
         self.render_mode = render_mode
         self.metadata = {**self.metadata, "render_fps": self.config.decision_hz}
         self.scene = KickScene(self.config)
-        self.leg = self.scene.leg_indices(KICK_JOINTS)
+        self.leg = LEG
         self.buckets = JointBuckets(ACTUATED_LOWER_RAD[self.leg], ACTUATED_UPPER_RAD[self.leg], self.config.buckets)
         self.support = SupportRectangle(*self.scene.robot.sole_rectangle_xy(STANCE_FOOT))
         n, steps = self.config.buckets, self.config.learner_steps
@@ -119,20 +118,12 @@ class KickEnv(gymnasium.Env):
 
     def _finish(self) -> str:
         """Hold still for hold_s (a fall still counts), then let the ball roll to the referee's call."""
-        robot = self.scene.robot
         for _ in range(round(self.config.hold_s * self.config.decision_hz)):
             for _ in range(self.substeps):
                 self.scene.step()
             if self._fallen():
                 return FALLEN
-        robot.set_asleep(True)  # standing still: the ball's roll needs no robot dynamics
-        referee = self.scene.referee
-        roll_end = self.scene.physics_steps + round(self.config.roll_max_s * PHYSICS_HZ)
-        while referee.outcome is None and self.scene.physics_steps < roll_end:
-            if not referee.ball_played and math.hypot(*self.scene.ball.velocity_tuple()) < 1e-3:
-                return "short"  # never kicked: nothing will move it now
-            self.scene.step()
-        return referee.outcome or TIMEOUT
+        return self.scene.roll_out()
 
     def _zmp_term(self) -> float:
         robot = self.scene.robot

@@ -16,7 +16,8 @@ import math
 import numpy as np
 
 from robosoccer.config import KickEnvConfig
-from robosoccer.rules.referee import Referee
+from robosoccer.learning.kick_mdp import KICK_JOINTS
+from robosoccer.rules.referee import SHORT, TIMEOUT, Referee
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, PENALTY_MARK_X_M, Field
 from robosoccer.sim.motions import Motion, MotionPlayer, load_motion
@@ -25,6 +26,7 @@ from robosoccer.sim.world import PHYSICS_HZ, World
 
 BALANCE_HZ = 60  # the scripted kick's control rate (the skill bench's and the penalty env's)
 STANCE_FOOT = "r_foot"
+LEG = np.array([ACTUATED_JOINTS.index(name) for name in KICK_JOINTS])  # the learner's joints in a 25-pose
 
 
 def balance_motion(keyframes: int) -> Motion:
@@ -132,8 +134,16 @@ class KickScene:
         self.ball_top_speed_mps = max(self.ball_top_speed_mps, speed)
         return self.referee.check(self.time_s, self.ball.position_tuple(), speed, keeper_touched=False)
 
-    def leg_indices(self, joints: tuple[str, ...]) -> np.ndarray:
-        return np.array([ACTUATED_JOINTS.index(name) for name in joints])
+    def roll_out(self, robot_asleep: bool = True) -> str:
+        """Step until the referee decides the shot (goal, wide, short), or ``timeout`` after roll_max_s.
+        A robot standing still is put to sleep first: the ball's roll needs no robot dynamics."""
+        self.robot.set_asleep(robot_asleep)
+        end = self.physics_steps + round(self.config.roll_max_s * PHYSICS_HZ)
+        while self.referee.outcome is None and self.physics_steps < end:
+            if not self.referee.ball_played and math.hypot(*self.ball.velocity_tuple()) < 1e-3:
+                return SHORT  # never kicked: nothing will move it now
+            self.step()
+        return self.referee.outcome or TIMEOUT
 
     def close(self) -> None:
         self.world.close()

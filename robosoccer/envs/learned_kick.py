@@ -19,12 +19,10 @@ import numpy as np
 
 from robosoccer.agents.kick_q import KickLearner
 from robosoccer.agents.policy_files import POLICY_DIR, PolicyFileError
-from robosoccer.envs.kick_scene import balance_motion
-from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS, JointBuckets
+from robosoccer.envs.kick_scene import LEG, balance_motion
+from robosoccer.learning.kick_mdp import KICK_ACTIONS, JointBuckets
 from robosoccer.sim.motions import MotionPlayer
-from robosoccer.sim.nao import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao
-
-LEG = np.array([ACTUATED_JOINTS.index(name) for name in KICK_JOINTS])
+from robosoccer.sim.nao import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao
 
 
 def learned_kick_path(name_or_path: str) -> Path:

@@ -64,13 +64,7 @@ def _play(scene: KickScene, controller: str, learned: LearnedKick | None, trial_
         if robot.torso_tilt_rad() > fall_tilt:
             fell = True
             break
-    robot.set_asleep(not fell)  # a robot standing still does not need simulating while the ball rolls
-    end = scene.physics_steps + round(scene.config.roll_max_s * PHYSICS_HZ)
-    while scene.referee.outcome is None and scene.physics_steps < end:
-        if not scene.referee.ball_played and math.hypot(*scene.ball.velocity_tuple()) < 1e-3:
-            return fell, "short"
-        scene.step()
-    return fell, scene.referee.outcome or "timeout"
+    return fell, scene.roll_out(robot_asleep=not fell)
 
 
 def compare_kicks(learned_kick: str, trials: int = 50, seed: int = 0, ball_spot: str = "penalty_mark",
