@@ -131,7 +131,8 @@ def test_learning_imports_no_physics():
     import subprocess
     import sys
 
-    code = ("import sys, robosoccer.learning.qtable, robosoccer.learning.selection; "
+    code = ("import sys, robosoccer.learning.qtable, robosoccer.learning.selection, robosoccer.learning.rspso, "
+            "robosoccer.learning.kick_mdp; "
             "print('pybullet' in sys.modules, 'robosoccer.envs' in sys.modules)")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.split() == ["False", "False"]
