@@ -58,13 +58,14 @@ def main() -> int:
                                                  + "\n").encode())
     card = learner.card
     validation = card.get("validation")
+    s = card["learner"]
     report = [
         "# The learned kick against the scripted kick, on an empty goal",
         "",
         f"Command: `python scripts/ship_kick.py --run {args.run} --trials {args.trials} --seed {args.seed}` "
         f"({wall_s / 60:.1f} min). The learned kick: `{policy}`, the checkpoint after {card['episodes']} of "
-        f"{card['training']['episodes']} training episodes (seed {card['seed']}; {card['learner']['algorithm']}, {card['learner']['selection']}, alpha "
-        f"{card['learner']['alpha']} {card['learner']['alpha_schedule']}, gamma {card['learner']['gamma']})"
+        f"{card['training']['episodes']} training episodes (seed {card['seed']}; {s['algorithm']}, {s['selection']}, "
+        f"alpha {s['alpha']} {s['alpha_schedule']}, gamma {s['gamma']})"
         + (f"; its greedy replays earned {validation['mean_reward']:.0f} on average at that checkpoint" if validation
            else "") + ".",
         "",
