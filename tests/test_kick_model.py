@@ -20,7 +20,8 @@ def test_the_fit_recovers_a_known_linear_kick():
     assert model.a0_deg == pytest.approx(1.0, abs=0.4) and model.a_offset_deg_per_m == pytest.approx(50.0, abs=12)
     assert model.a_power_deg == pytest.approx(-2.0, abs=0.5) and model.spread_deg == pytest.approx(0.5, abs=0.15)
     assert model.b0_mps == pytest.approx(0.6) and model.b_power_mps == pytest.approx(1.6)
-    assert model.direction(math.pi, 0.0, 0.5) == pytest.approx(math.pi + math.radians(model.a0_deg + 0.5 * model.a_power_deg))
+    expected = math.pi + math.radians(model.a0_deg + 0.5 * model.a_power_deg)
+    assert model.direction(math.pi, 0.0, 0.5) == pytest.approx(expected)
     assert model.speed(1.0) == pytest.approx(2.2)
     assert model.feasible(0.0, 0.5) and not model.feasible(0.05, 0.5) and not model.feasible(0.0, 1.2)
 
