@@ -51,8 +51,18 @@ def _keeper_dqn(env: PenaltyEnv, agent: str) -> Policy:
     return DQNKeeper.load(POLICY_DIR / "keeper_dqn.safetensors")
 
 
+def _rspso_striker(env: PenaltyEnv, agent: str) -> Policy:
+    from robosoccer.agents.policy_files import POLICY_DIR
+    from robosoccer.agents.rspso_striker import RSPSOStriker
+    from robosoccer.rules.kick_model import KickModel
+
+    return RSPSOStriker(KickModel.load(POLICY_DIR / "kick_model.json"))
+
+
 POLICIES: dict[str, PolicyEntry] = {
     "striker_scripted": PolicyEntry(_skill_striker, "skill", (STRIKER,), "aims at a random spot, full-power kick"),
+    "rspso_striker": PolicyEntry(_rspso_striker, "skill", (STRIKER,),
+                                 "aims with RSPSO at the point the keeper reaches last (policies/kick_model.json)"),
     "keeper_still": PolicyEntry(_skill_keeper, "skill", (KEEPER,), "waits, dives to the ball's side, gets up"),
     "keeper_rules": PolicyEntry(_keeper_rules, "skill", (KEEPER,), "Fossel 2010's hard-coded five-step keeper"),
     "keeper_q": PolicyEntry(_keeper_q, "skill", (KEEPER,), "Fossel 2010's Q-learning keeper, policies/keeper_q.npz"),

@@ -20,10 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
-from robosoccer.agents.policy_files import write_atomically
+from robosoccer.agents.policy_files import PolicyFileError, write_atomically
 
 
-class KickModelError(ValueError):
+class KickModelError(PolicyFileError):
     """A kick model file or fit that does not hold; the message says what is wrong."""
 
 

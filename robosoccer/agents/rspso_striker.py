@@ -1,0 +1,94 @@
+"""``rspso_striker``: a striker that chooses its set-up with RSPSO (seed 000) and kicks.
+
+At its one decision (the first step of a duel in skill mode) it reads, from its own observation, the
+ball, the goal posts and the keeper (heading frame), and puts them in the field frame of the duel's
+goal. It picks the best point T of the goal mouth against the keeper (``rules.aiming``) and searches
+the set-up (aim in [-1, 1], power in [``min_power``, 1]) with RSPSO: the fitness is the paper's
+sec^2 of the angle between the ball direction the kick model predicts for the set-up (the approach
+pose faces the aimed point; ``rules.kick_model`` adds the kick's own deviation) and the direction to
+T, plus a penalty when the keeper would reach T before the ball at that power (the lost seconds),
+and one when the predicted line misses the goal mouth. ``decision`` keeps what it chose and why.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from robosoccer.agents.skill_scripted import observed
+from robosoccer.envs.skill_mode import aim_target_y
+from robosoccer.learning.rspso import RSPSO, RSPSOSettings
+from robosoccer.rules.aiming import KeeperReach, best_target, direction_to, sec_squared_objective
+from robosoccer.rules.kick_model import KickModel
+from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
+
+MISS_PENALTY = 10.0  # added when the predicted line crosses the goal line outside the mouth
+
+
+def goal_frame(observation: np.ndarray) -> tuple[np.ndarray, float]:
+    """The ball's field position and the keeper's y, from the striker's heading-frame observation,
+    with the goal at GOAL_LINE_X_M and its +y post at +y (the duel's frame)."""
+    posts = observed(observation, "goal_posts").reshape(2, 2)  # the +y post, then the -y post
+    centre = posts.mean(axis=0)
+    along = posts[0] - posts[1]
+    along /= np.linalg.norm(along)
+    into_field = np.array([along[1], -along[0]])  # +y rotated by -90 degrees: the field's +x
+    ball = observed(observation, "ball_position")[:2] - centre
+    keeper = observed(observation, "opponent_pose")[:2] - centre
+    ball_xy = np.array([GOAL_LINE_X_M + ball @ into_field, ball @ along])
+    return ball_xy, float(keeper @ along)
+
+
+class RSPSOStriker:
+    name = "rspso_striker"
+    action_mode = "skill"
+
+    def __init__(self, model: KickModel, settings: RSPSOSettings | None = None, budget: int = 300,
+                 min_power: float = 0.4, reach: KeeperReach | None = None, use_keeper: bool = True) -> None:
+        if not 0.0 <= min_power <= 1.0:
+            raise ValueError(f"min_power must lie in [0, 1], got {min_power}")
+        self.model = model
+        self.settings = settings or RSPSOSettings(particles=10)
+        self.budget = budget
+        self.min_power = min_power
+        self.reach = reach or KeeperReach()
+        self.use_keeper = use_keeper
+        self.rng = np.random.default_rng(0)
+        self.decision: dict[str, Any] | None = None
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self.decision = None
+
+    def fitness(self, setup: np.ndarray, ball_xy: np.ndarray, keeper_y: float | None) -> float:
+        aim, power = float(setup[0]), float(setup[1])
+        yaw = math.atan2(aim_target_y(aim) - ball_xy[1], GOAL_LINE_X_M - ball_xy[0])
+        predicted = self.model.direction(yaw, 0.0, power)
+        target = best_target(ball_xy, keeper_y, self.model.speed(power), self.model.spread_deg, self.reach)
+        value = sec_squared_objective(predicted, direction_to(ball_xy, target))
+        if math.isfinite(target.slack_s) and target.slack_s < 0:
+            value += -target.slack_s  # the keeper gets there first at this power
+        heading_to_goal = math.cos(predicted) < 0  # the goal line lies at -x of the ball
+        crossing = ball_xy[1] + math.tan(predicted) * (GOAL_LINE_X_M - ball_xy[0]) if heading_to_goal else math.inf
+        if abs(crossing) > GOAL_INNER_WIDTH_M / 2 - BALL_RADIUS_M:
+            value += MISS_PENALTY
+        return value
+
+    def plan(self, observation: np.ndarray) -> dict[str, Any]:
+        ball_xy, keeper_y = goal_frame(observation)
+        keeper = keeper_y if self.use_keeper else None
+        optimiser = RSPSO(self.settings)
+        result = optimiser.minimise(lambda z: self.fitness(z, ball_xy, keeper), np.array([-1.0, self.min_power]),
+                                    np.array([1.0, 1.0]), self.budget, self.rng)
+        aim, power = (float(v) for v in result.best_x)
+        target = best_target(ball_xy, keeper, self.model.speed(power), self.model.spread_deg, self.reach)
+        return {"aim": aim, "power": power, "target_y_m": target.y_m, "slack_s": target.slack_s,
+                "fitness": result.best_f, "evaluations": result.evaluations, "keeper_y_m": keeper_y,
+                "ball_xy_m": [float(v) for v in ball_xy]}
+
+    def act(self, observation: np.ndarray, info: dict[str, Any]) -> np.ndarray:
+        if self.decision is None:
+            self.decision = self.plan(observation)
+        return np.array([self.decision["aim"], 0.0, self.decision["power"]], dtype=np.float32)

@@ -1,0 +1,58 @@
+"""rspso_striker: it reads the goal and the keeper from its own observation, aims away from the keeper
+with RSPSO, and plays a duel to an outcome."""
+
+import numpy as np
+import pytest
+
+from robosoccer.agents.policy_files import POLICY_DIR
+from robosoccer.agents.registry import make_policy
+from robosoccer.agents.rspso_striker import RSPSOStriker, goal_frame
+from robosoccer.rules.kick_model import KickModel
+from robosoccer.sim.scene import KEEPER, STRIKER
+
+STRAIGHT = KickModel(0.0, 0.0, 0.0, 1.0, 1.0, 1.0, (-0.02, 0.02), 10)  # the ball goes where the robot faces
+
+
+def _reset(make_env, keeper_y):
+    env = make_env(config={"action_mode": "skill", "start": {"keeper_y_m": {"low": keeper_y, "high": keeper_y}}})
+    observations, _ = env.reset(seed=0)
+    return env, observations[STRIKER]
+
+
+@pytest.mark.parametrize("keeper_y", [-0.15, 0.15])
+def test_it_aims_at_the_side_the_keeper_leaves_open(make_env, keeper_y):
+    env, observation = _reset(make_env, keeper_y)
+    ball_xy, seen_keeper_y = goal_frame(observation)
+    assert ball_xy == pytest.approx(env.scene.ball.position()[:2], abs=1e-3)
+    assert seen_keeper_y == pytest.approx(env.scene.robots[KEEPER].torso_position()[1], abs=1e-3)
+    striker = RSPSOStriker(STRAIGHT)
+    striker.reset(np.random.default_rng(1))
+    action = striker.act(observation, {})
+    decision = striker.decision
+    assert np.sign(decision["target_y_m"]) == -np.sign(keeper_y) and abs(decision["target_y_m"]) > 0.4
+    assert np.sign(action[0]) == np.sign(decision["target_y_m"]) and decision["fitness"] < 1.01
+    assert decision["slack_s"] > 0  # at the chosen power the ball gets to T before the keeper
+    assert np.array_equal(striker.act(observation, {}), action)  # one decision per duel
+
+
+def test_without_the_keeper_it_aims_at_the_middle(make_env):
+    _, observation = _reset(make_env, 0.15)
+    striker = RSPSOStriker(STRAIGHT, use_keeper=False)
+    striker.reset(np.random.default_rng(1))
+    action = striker.act(observation, {})
+    assert striker.decision["target_y_m"] == 0.0 and abs(action[0]) < 0.05
+
+
+@pytest.mark.slow
+def test_the_shipped_striker_plays_a_duel(make_env):
+    env = make_env(config={"action_mode": "skill"})
+    striker, keeper = make_policy("rspso_striker", env, STRIKER), make_policy("keeper_rules", env, KEEPER)
+    observations, infos = env.reset(seed=3)
+    striker.reset(np.random.default_rng(3))
+    keeper.reset(np.random.default_rng(4))
+    while env.agents:
+        actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
+                   KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+        observations, _, _, _, infos = env.step(actions)
+    assert env.outcome in {"goal", "save", "wide", "short", "timeout"}
+    assert KickModel.load(POLICY_DIR / "kick_model.json").kicks >= 30
