@@ -126,6 +126,27 @@ def findings(summary: dict[str, Any]) -> list[str]:
     return lines
 
 
+def identical_cells(summary: dict[str, Any]) -> list[list[str]]:
+    """Groups of cells whose runs earned exactly the same rewards (the same run means, to the last bit)."""
+    groups: dict[tuple[float, ...], list[str]] = {}
+    for name, entry in summary.items():
+        groups.setdefault(tuple(entry["run_means"]), []).append(name)
+    return [names for names in groups.values() if len(names) > 1]
+
+
+def _identical_note(summary: dict[str, Any]) -> list[str]:
+    groups = identical_cells(summary)
+    if not groups:
+        return []
+    lines = ["## Cells that learned exactly alike", "",
+             "These cells' runs earned the same rewards episode for episode, so they made the same choices: "
+             "their settings differ only where the values no longer steer the choice. With a decreasing "
+             "α = α0^visits a state's learning rate is below 0.001 after 10 visits (α0 = 0.5), so the order of "
+             "its action values freezes early and γ or the update rule stop mattering.", ""]
+    lines += [f"- {', '.join(names)}" for names in groups]
+    return lines + [""]
+
+
 def markdown(config: Claes2009Config, summary: dict[str, Any], timings: list[dict[str, Any]],
              figure_list: list[tuple[str, Path]], command: str) -> str:
     best = sorted(summary.items(), key=lambda kv: kv[1]["mean"], reverse=True)
@@ -156,6 +177,7 @@ def markdown(config: Claes2009Config, summary: dict[str, Any], timings: list[dic
         "",
         *findings(summary),
         "",
+        *_identical_note(summary),
         f"## Table 1: {config.confidence:.0%} intervals of the mean reward",
         "",
         table_1(config, summary),
