@@ -31,13 +31,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import Claes2009Config, KickTrainConfig, validate
 from robosoccer.learning.replications import mean_interval
 from robosoccer.train.drill import episode_seed
 from robosoccer.train.plots import moving_average
+from robosoccer.train.runs import claim_experiment_dir, record_timing
 
 
 @dataclass(frozen=True)
@@ -173,26 +173,13 @@ def run_experiment(config: Claes2009Config, out: str | Path, workers: int = 1, p
                    command: str = "robosoccer experiment claes2009") -> Path:
     """Run (or resume) the grid in ``out`` and write the report; returns the report's path."""
     from robosoccer.train.claes2009_report import write_report
-    from robosoccer.train.runs import RunDirError
 
-    if workers < 1:
-        raise ValueError(f"workers must be at least 1, got {workers}")
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    config_path = out / "config.yaml"
-    text = yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False)
-    if config_path.exists() and config_path.read_text() != text:
-        raise RunDirError(f"{out} holds a claes2009 run with another config: pick a new --out directory or delete it")
-    write_atomically(config_path, text.encode())
+    out = claim_experiment_dir(out, config, workers)
     jobs = plan(config, out)
     started = time.perf_counter()
     ran = run_jobs(jobs, workers, progress)
-    elapsed = time.perf_counter() - started
+    timings = record_timing(out, {"workers": workers, "runs": ran, "wall_s": round(time.perf_counter() - started, 1)}
+                            if ran else None)
     summary = summarise(config, out, jobs)
-    timing_path = out / "timing.json"
-    timings = json.loads(timing_path.read_text()) if timing_path.exists() else []
-    if ran:
-        timings.append({"workers": workers, "runs": ran, "wall_s": round(elapsed, 1)})
-        write_atomically(timing_path, (json.dumps(timings, indent=2) + "\n").encode())
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())
     return write_report(config, out, summary, timings, command)

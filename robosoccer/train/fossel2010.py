@@ -27,10 +27,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import Fossel2010Config, KeeperTrainConfig, validate
+from robosoccer.train.runs import claim_experiment_dir, record_timing
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
@@ -243,23 +243,12 @@ def run_fossel2010(config: Fossel2010Config, out: str | Path, workers: int = 1, 
     """Run (or resume) the experiment into ``out``; returns the report's path."""
     from robosoccer.train.fossel2010_report import figures, markdown
 
-    if workers < 1:
-        raise ValueError(f"workers must be at least 1, got {workers}")
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    config_path = out / "config.yaml"
-    text = yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False)
-    if config_path.exists() and config_path.read_text() != text:
-        raise ValueError(f"{out} holds an experiment with another config: pick a new --out or delete it")
-    write_atomically(config_path, text.encode())
+    out = claim_experiment_dir(out, config, workers)
     started = time.monotonic()
     trainings, evaluations = plan(config, out)
     shots = run_jobs(trainings, evaluations, workers, progress)
-    timing_path = out / "timing.json"
-    timings = json.loads(timing_path.read_text()) if timing_path.exists() else []
-    if shots:
-        timings.append({"workers": workers, "shots": shots, "wall_s": round(time.monotonic() - started, 1)})
-        write_atomically(timing_path, (json.dumps(timings, indent=2) + "\n").encode())
+    timings = record_timing(out, {"workers": workers, "shots": shots, "wall_s": round(time.monotonic() - started, 1)}
+                            if shots else None)
     summary = summarise(config, out)
     figures(summary, out)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())
