@@ -110,7 +110,15 @@ def test_the_learned_kick_plays_as_the_strikers_kick_controller(tmp_path):
     try:
         env.reset(seed=1)
         setup = np.array([0.0, 0.0, 1.0], dtype=np.float32)
-        kicking_steps, infos = 0, {}
+        _, _, _, _, infos = env.step({STRIKER: setup, KEEPER: 0})
+        # Placed where the kick was learned: the ball 0.153 m ahead of the torso and 0.049 m to its left.
+        robot = env.scene.robots[STRIKER]
+        yaw = robot.torso_rpy()[2]
+        offset = env.scene.ball.position()[:2] - robot.torso_position()[:2]
+        forward = offset[0] * np.cos(yaw) + offset[1] * np.sin(yaw)
+        left = -offset[0] * np.sin(yaw) + offset[1] * np.cos(yaw)
+        assert forward == pytest.approx(0.153, abs=0.01) and left == pytest.approx(0.049, abs=0.01)
+        kicking_steps = 1
         while env.agents:
             _, _, _, _, infos = env.step({STRIKER: setup, KEEPER: 0})
             kicking_steps += bool(infos[STRIKER]["kicking"])

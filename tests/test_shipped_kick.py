@@ -37,7 +37,7 @@ def test_the_shipped_kick_plays_a_duel_as_the_strikers_kick():
         while env.agents:
             _, _, _, _, infos = env.step({STRIKER: np.array([0.0, 0.0, 1.0], np.float32), KEEPER: 0})
             moved = max(moved, float(np.hypot(*(env.scene.ball.position() - start)[:2])))
-        assert env.outcome in {"goal", "save", "wide", "short", "timeout"}
-        assert moved > 0.1  # the learned kick reaches the ball
+        assert env.outcome in {"goal", "save"}  # from the penalty mark it reaches the goal or the keeper
+        assert moved > 0.9
     finally:
         env.close()

@@ -47,7 +47,7 @@ class LearnedKick:
         self.steps = env.learner_steps
         self.buckets = JointBuckets(ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG], env.buckets)
         self.balance = balance_motion(env.balance_keyframes)
-        self.ball_offset = (env.robot_behind_m, -env.robot_right_m)  # the ball in the robot's frame
+        self.ball_offset = (env.robot_behind_m, env.robot_right_m)  # the ball (forward, left) of the torso
         self.player = MotionPlayer()
         self.cycle = 0
         self.t = 0
