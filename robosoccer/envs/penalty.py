@@ -24,7 +24,8 @@ goal while standing, 75 for no goal while lying, -10 for a goal (the striker sta
 
 Shooter (``config.shooter``): ``striker`` (the robot kicks) or ``launcher`` (the ball is rolled at the
 reset along a shot from ``reset(options={"shot": {...}})`` or drawn from ``config.shots``; see
-``robosoccer.envs.starts``), for keeper drills with common random numbers.
+``robosoccer.envs.starts``), for keeper drills with common random numbers. ``reset(options=...)`` also takes
+``ball_xy`` (the ball placed there) and ``keeper="aside"`` (an empty goal), see ``robosoccer.envs.starts``.
 """
 
 from __future__ import annotations
@@ -111,6 +112,7 @@ class PenaltyEnv(ParallelEnv):
         self.rng = np.random.default_rng()
         self.cycles = 0
         self.outcome: str | None = None
+        self._keeper_asleep = False
 
     # Spaces are the same objects on every call (PettingZoo's recommendation).
     def observation_space(self, agent: str) -> spaces.Box:
@@ -135,6 +137,10 @@ class PenaltyEnv(ParallelEnv):
             self.scene.ball.reset((*start.ball_xy, BALL_RADIUS_M), (*start.ball_velocity_xy, 0.0))
         if self.launcher:
             self.scene.set_asleep(STRIKER, True)  # it stands aside: no need to simulate it until touched
+        keeper_aside = (options or {}).get("keeper") == "aside"
+        if keeper_aside or self._keeper_asleep:  # a keeper put aside sleeps; the next duel wakes it
+            self.scene.set_asleep(KEEPER, keeper_aside)
+            self._keeper_asleep = keeper_aside
         self.shot = start.shot
         self.referee.reset()
         self.perception.reset()

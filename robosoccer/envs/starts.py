@@ -1,7 +1,10 @@
 """Where a duel starts, and the Fossel 2010 reward profile: the parts of a reset and an ending that
 depend on ``PenaltyEnvConfig.shooter`` and ``reward_profile``.
 
-``shooter = "striker"``: the ball near the penalty mark, the striker behind it (``StartConfig``).
+``shooter = "striker"``: the ball near the penalty mark, the striker behind it (``StartConfig``);
+``reset(options={"ball_xy": (x, y)})`` puts the ball there instead (the striker behind it as usual), and
+``options={"keeper": "aside"}`` stands the keeper off the pitch beside its goal (``KEEPER_ASIDE``), for
+shots at an empty goal. Both are drawn as usual first, so a seed names the same start either way.
 ``shooter = "launcher"``: the ball is rolled at the reset along a ``Shot`` (from
 ``reset(options={"shot": ...})`` or drawn from ``PenaltyEnvConfig.shots``); the striker stands aside,
 ``LAUNCHER_STRIKER_OFFSET_M`` behind and to the side of the ball, holding its ready pose, and its
@@ -17,10 +20,11 @@ import numpy as np
 from robosoccer.config import PenaltyEnvConfig, Range
 from robosoccer.rules.referee import GOAL
 from robosoccer.rules.shots import Shot, draw_shot
-from robosoccer.sim.field import PENALTY_MARK_X_M
+from robosoccer.sim.field import FIELD_LENGTH_M, FIELD_WIDTH_M, GOAL_LINE_X_M, PENALTY_MARK_X_M
 from robosoccer.sim.scene import KEEPER, STRIKER, StartPose
 
 LAUNCHER_STRIKER_OFFSET_M = (0.6, 0.8)  # behind the ball (+x), and to the side away from the field's centre
+KEEPER_ASIDE = StartPose(GOAL_LINE_X_M + 0.5, -(FIELD_WIDTH_M / 2 + 0.4), 0.0)  # off the pitch, beside the goal
 # Fossel 2010, section 3.1: the keeper's terminal rewards.
 FOSSEL_NO_GOAL_STANDING = 100.0
 FOSSEL_NO_GOAL_LYING = 75.0
@@ -50,18 +54,27 @@ def draw_start(
 ) -> Start:
     """The duel's start, drawn from ``rng`` in a fixed order (so a seed names one start)."""
     options = options or {}
+    # Other keys are ignored: the API checkers pass options of their own.
+    if options.get("keeper") not in (None, "aside"):
+        raise ValueError(f"options['keeper'] must be 'aside' or absent, got {options['keeper']!r}")
     if config.shooter == "launcher":
+        if options.get("ball_xy") is not None:
+            raise ValueError("options['ball_xy'] needs shooter='striker' (a launcher's ball starts on its shot)")
         shot = Shot.from_value(options["shot"]) if options.get("shot") is not None else draw_shot(rng, config.shots)
         side = 1.0 if shot.start_y_m >= 0 else -1.0
         behind, aside = LAUNCHER_STRIKER_OFFSET_M
         striker = StartPose(shot.start_x_m + behind, shot.start_y_m + side * aside, np.pi)
         keeper = _keeper_start(rng, config, goal_line_x_m)
+        if options.get("keeper") == "aside":
+            keeper = KEEPER_ASIDE
         return Start((shot.start_x_m, shot.start_y_m), shot.velocity_xy(), {STRIKER: striker, KEEPER: keeper}, shot)
     if options.get("shot") is not None:
         raise ValueError("options['shot'] needs shooter='launcher' in the env config")
     s = config.start
     ball_x = PENALTY_MARK_X_M + _draw(rng, s.ball_x_m)
     ball_y = _draw(rng, s.ball_y_m)
+    if options.get("ball_xy") is not None:
+        ball_x, ball_y = _ball_on_the_pitch(options["ball_xy"])
     # The striker faces -x (towards the goal); its left is world -y.
     striker = StartPose(
         ball_x + _draw(rng, s.striker_behind_m),
@@ -69,7 +82,21 @@ def draw_start(
         np.pi + _draw(rng, s.striker_yaw_rad),
     )
     keeper = _keeper_start(rng, config, goal_line_x_m)
+    if options.get("keeper") == "aside":
+        keeper = KEEPER_ASIDE
     return Start((ball_x, ball_y), (0.0, 0.0), {STRIKER: striker, KEEPER: keeper}, None)
+
+
+def _ball_on_the_pitch(value) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"options['ball_xy'] must be two numbers (x, y) in metres, got {value!r}") from None
+    inside = abs(x) < FIELD_LENGTH_M / 2 and abs(y) < FIELD_WIDTH_M / 2
+    if not (np.isfinite(x) and np.isfinite(y) and inside):
+        raise ValueError(f"options['ball_xy'] must lie on the pitch (|x| < {FIELD_LENGTH_M / 2}, "
+                         f"|y| < {FIELD_WIDTH_M / 2}), got {value!r}")
+    return x, y
 
 
 def end_rewards(profile: str, outcome: str, keeper_standing: bool) -> dict[str, dict[str, float]]:
