@@ -22,6 +22,14 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _add_training_arguments(command: argparse.ArgumentParser, example_config: str) -> None:
+    """The arguments every `robosoccer train WHAT` takes."""
+    command.add_argument("--config", required=True, help=f"YAML file, e.g. {example_config}")
+    command.add_argument("--out", help="run directory (default runs/<config name>)")
+    command.add_argument("--episodes", type=_positive_int, help="override the config's episode count")
+    command.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
 def build_parser() -> argparse.ArgumentParser:
     from robosoccer.agents.registry import POLICIES, ROLE_DEFAULTS
     from robosoccer.sim.scene import KEEPER, STRIKER
@@ -54,19 +62,13 @@ def build_parser() -> argparse.ArgumentParser:
         description="Train a keeper on launched shots (KeeperTrainConfig). Writes the policy and its card, "
                     "episodes.csv and learning_curve.png into --out; rerunning resumes there.",
     )
-    keeper.add_argument("--config", required=True, help="YAML file, e.g. configs/keeper_q.yaml")
-    keeper.add_argument("--out", help="run directory (default runs/<config name>)")
-    keeper.add_argument("--episodes", type=_positive_int, help="override the config's episode count")
-    keeper.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_training_arguments(keeper, "configs/keeper_q.yaml")
     kick = what.add_parser(
         "kick", help="train the learned kick (kick_q) in robosoccer/Kick-v0",
         description="Train Claes 2009's learned kick (KickTrainConfig). Writes kick_q.npz and its card, "
                     "episodes.csv and learning_curve.png into --out; rerunning resumes there.",
     )
-    kick.add_argument("--config", required=True, help="YAML file, e.g. configs/kick_q.yaml")
-    kick.add_argument("--out", help="run directory (default runs/<config name>)")
-    kick.add_argument("--episodes", type=_positive_int, help="override the config's episode count")
-    kick.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_training_arguments(kick, "configs/kick_q.yaml")
 
     experiment = commands.add_parser("experiment", help="reproduce a paper's experiments and write a report")
     which = experiment.add_subparsers(dest="which", required=True, metavar="NAME")

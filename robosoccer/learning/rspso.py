@@ -47,14 +47,14 @@ class ParameterSet:
     v: float
 
 
+STANDARD_PSO = ParameterSet(c1=1.49618, c2=1.49618, r=1.0, w=0.7298, v=0.2)  # the classic constriction values
 DEFAULT_ACTIONS = (
     ParameterSet(c1=1.5, c2=1.5, r=1.0, w=0.9, v=0.5),  # explore widely
     ParameterSet(c1=2.0, c2=1.0, r=1.0, w=0.7, v=0.3),  # trust the particle's own best
-    ParameterSet(c1=1.49618, c2=1.49618, r=1.0, w=0.7298, v=0.2),  # the classic constriction values
+    STANDARD_PSO,
     ParameterSet(c1=1.0, c2=2.0, r=1.0, w=0.5, v=0.1),  # pull to the swarm's best
     ParameterSet(c1=0.5, c2=1.5, r=0.5, w=0.3, v=0.05),  # refine near the swarm's best
 )
-STANDARD_PSO = ParameterSet(c1=1.49618, c2=1.49618, r=1.0, w=0.7298, v=0.2)
 
 
 @dataclass(frozen=True)
