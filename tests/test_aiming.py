@@ -10,6 +10,7 @@ from robosoccer.rules.aiming import (
     aim_margin,
     best_target,
     direction_to,
+    exit_y,
     sec_squared_objective,
 )
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M, PENALTY_MARK_X_M
@@ -61,3 +62,27 @@ def test_bad_inputs():
         best_target(MARK, 0.0, 0.0, spread_deg=2.0)
     with pytest.raises(ValueError, match="spread_deg"):
         aim_margin(1.0, -1.0)
+
+
+def test_an_oblique_shot_is_aimed_far_enough_inside_to_get_wholly_in():
+    close = (GOAL_LINE_X_M + 0.15, 0.0)  # so close that a corner shot runs almost along the line
+    target = best_target(close, 0.3, 1.5, spread_deg=1.0)
+    assert target.y_m < 0  # away from the keeper ...
+    drift = abs(exit_y(close, target.y_m)) - abs(target.y_m)
+    assert drift == pytest.approx(abs(target.y_m) / 0.15 * BALL_RADIUS_M)  # ... by the radius times tan(angle)
+    assert abs(exit_y(close, target.y_m)) <= GOAL_INNER_WIDTH_M / 2 - target.margin_m + 1e-9
+    straight_on = best_target(MARK, 0.3, 1.5, spread_deg=1.0)
+    assert abs(straight_on.y_m) > abs(target.y_m) + 0.1  # from the mark the corner is open
+
+
+def test_points_the_striker_cannot_face_are_left_out():
+    def right_half_only(ys):
+        return ys > 0.2
+
+    target = best_target(MARK, -0.6, 1.5, spread_deg=1.0, allowed=right_half_only)
+    assert target.y_m > 0.2  # the left corner would be better against a keeper at -0.6, but it is not allowed
+
+    def nothing(ys):
+        return ys > 5
+
+    assert best_target(MARK, 0.3, 1.5, spread_deg=1.0, allowed=nothing) == best_target(MARK, 0.3, 1.5, spread_deg=1.0)

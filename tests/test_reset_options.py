@@ -50,3 +50,17 @@ def test_a_launcher_refuses_a_placed_ball(make_env):
     env = make_env(config={"action_mode": "skill", "shooter": "launcher"})
     with pytest.raises(ValueError, match="shooter='striker'"):
         env.reset(seed=0, options={"ball_xy": (GOAL_LINE_X_M + 1.0, 0.0)})
+
+
+def test_the_keeper_can_be_kept_back_to_leave_room_for_a_close_ball(make_env):
+    env = make_env(config={"action_mode": "skill"})
+    env.reset(seed=2)
+    drawn = env.scene.robots[KEEPER].torso_position()
+    env.reset(seed=2, options={"ball_xy": (GOAL_LINE_X_M + 0.15, 0.0), "keeper_forward_max_m": -0.1})
+    kept_back = env.scene.robots[KEEPER].torso_position()
+    assert kept_back[0] == pytest.approx(GOAL_LINE_X_M - 0.1, abs=0.01)  # inside its goal
+    assert kept_back[1] == pytest.approx(drawn[1], abs=1e-3)  # the same drawn y
+    env.reset(seed=2, options={"keeper_forward_max_m": 1.0})  # a limit beyond the drawn start changes nothing
+    assert env.scene.robots[KEEPER].torso_position() == pytest.approx(drawn)
+    with pytest.raises(ValueError, match="keeper_forward_max_m"):
+        env.reset(seed=2, options={"keeper_forward_max_m": -0.6})  # behind the net

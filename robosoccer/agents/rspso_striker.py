@@ -6,8 +6,12 @@ goal. It picks the best point T of the goal mouth against the keeper (``rules.ai
 the set-up (aim in [-1, 1], power in [``min_power``, 1]) with RSPSO: the fitness is the paper's
 sec^2 of the angle between the ball direction the kick model predicts for the set-up (the approach
 pose faces the aimed point; ``rules.kick_model`` adds the kick's own deviation) and the direction to
-T, plus a penalty when the keeper would reach T before the ball at that power (the lost seconds),
-and one when the predicted line misses the goal mouth. ``decision`` keeps what it chose and why.
+T, plus penalties: when the ball would beat the keeper to T by less than ``SLACK_WANTED_S`` at that
+power (the missing seconds; the keeper model is a guess, so a near tie counts as lost), when the
+predicted line misses the goal mouth, and when the approach pose would put the striker's torso closer
+than ``STRIKER_CLEARANCE_M`` to the goal line (it cannot stand in the goal to face a point at a steep
+angle; T is chosen among the points it can face). Between equal aims a firmer shot is preferred by a
+small ``FIRM_SHOT_WEIGHT`` x (1 - power). ``decision`` keeps what it chose and why.
 """
 
 from __future__ import annotations
@@ -20,11 +24,24 @@ import numpy as np
 from robosoccer.agents.skill_scripted import observed
 from robosoccer.envs.skill_mode import aim_target_y
 from robosoccer.learning.rspso import RSPSO, RSPSOSettings
-from robosoccer.rules.aiming import KeeperReach, best_target, direction_to, sec_squared_objective
+from robosoccer.rules.aiming import KeeperReach, Target, best_target, direction_to, exit_y, sec_squared_objective
 from robosoccer.rules.kick_model import KickModel
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
+from robosoccer.sim.skills.kick import ball_position_for_kick
 
 MISS_PENALTY = 10.0  # added when the predicted line crosses the goal line outside the mouth
+INFEASIBLE_PENALTY = 10.0  # added (plus 100 per metre short) when the striker would stand too close to the line
+STRIKER_CLEARANCE_M = 0.1  # the approach pose's torso stays this far in front of the goal line
+SLACK_WANTED_S = 0.2  # the ball should reach T this much before the keeper could
+FIRM_SHOT_WEIGHT = 0.01
+
+
+def approach_torso_x(ball_xy: np.ndarray, target_y: np.ndarray) -> np.ndarray:
+    """The x of the striker's torso in the approach pose for a left-foot kick at each goal-line point
+    ``target_y`` (``envs.skill_mode.approach_pose``, vectorised)."""
+    forward, left = ball_position_for_kick("left")
+    yaw = np.arctan2(np.asarray(target_y, dtype=np.float64) - ball_xy[1], GOAL_LINE_X_M - ball_xy[0])
+    return ball_xy[0] - (np.cos(yaw) * forward - np.sin(yaw) * left)
 
 
 def goal_frame(observation: np.ndarray) -> tuple[np.ndarray, float]:
@@ -62,17 +79,29 @@ class RSPSOStriker:
         self.rng = rng
         self.decision = None
 
+    def target(self, ball_xy: np.ndarray, keeper_y: float | None, power: float) -> Target:
+        """T for a shot at ``power``, among the goal-line points the striker can face from the ball."""
+        def faceable(ys: np.ndarray) -> np.ndarray:
+            return approach_torso_x(ball_xy, ys) >= GOAL_LINE_X_M + STRIKER_CLEARANCE_M
+
+        return best_target(ball_xy, keeper_y, self.model.speed(power), self.model.spread_deg, self.reach,
+                           allowed=faceable)
+
     def fitness(self, setup: np.ndarray, ball_xy: np.ndarray, keeper_y: float | None) -> float:
         aim, power = float(setup[0]), float(setup[1])
         yaw = math.atan2(aim_target_y(aim) - ball_xy[1], GOAL_LINE_X_M - ball_xy[0])
         predicted = self.model.direction(yaw, 0.0, power)
-        target = best_target(ball_xy, keeper_y, self.model.speed(power), self.model.spread_deg, self.reach)
+        target = self.target(ball_xy, keeper_y, power)
         value = sec_squared_objective(predicted, direction_to(ball_xy, target))
-        if math.isfinite(target.slack_s) and target.slack_s < 0:
-            value += -target.slack_s  # the keeper gets there first at this power
+        value += FIRM_SHOT_WEIGHT * (1.0 - power)
+        if math.isfinite(target.slack_s) and target.slack_s < SLACK_WANTED_S:
+            value += SLACK_WANTED_S - target.slack_s  # the keeper gets there first, or nearly
+        short_m = GOAL_LINE_X_M + STRIKER_CLEARANCE_M - float(approach_torso_x(ball_xy, aim_target_y(aim)))
+        if short_m > 0:
+            value += INFEASIBLE_PENALTY + 100.0 * short_m
         heading_to_goal = math.cos(predicted) < 0  # the goal line lies at -x of the ball
         crossing = ball_xy[1] + math.tan(predicted) * (GOAL_LINE_X_M - ball_xy[0]) if heading_to_goal else math.inf
-        if abs(crossing) > GOAL_INNER_WIDTH_M / 2 - BALL_RADIUS_M:
+        if not abs(float(exit_y(ball_xy, crossing))) <= GOAL_INNER_WIDTH_M / 2 - BALL_RADIUS_M:
             value += MISS_PENALTY
         return value
 
@@ -83,7 +112,7 @@ class RSPSOStriker:
         result = optimiser.minimise(lambda z: self.fitness(z, ball_xy, keeper), np.array([-1.0, self.min_power]),
                                     np.array([1.0, 1.0]), self.budget, self.rng)
         aim, power = (float(v) for v in result.best_x)
-        target = best_target(ball_xy, keeper, self.model.speed(power), self.model.spread_deg, self.reach)
+        target = self.target(ball_xy, keeper, power)
         return {"aim": aim, "power": power, "target_y_m": target.y_m, "slack_s": target.slack_s,
                 "fitness": result.best_f, "evaluations": result.evaluations, "keeper_y_m": keeper_y,
                 "ball_xy_m": [float(v) for v in ball_xy]}

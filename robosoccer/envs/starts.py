@@ -4,7 +4,9 @@ depend on ``PenaltyEnvConfig.shooter`` and ``reward_profile``.
 ``shooter = "striker"``: the ball near the penalty mark, the striker behind it (``StartConfig``);
 ``reset(options={"ball_xy": (x, y)})`` puts the ball there instead (the striker behind it as usual), and
 ``options={"keeper": "aside"}`` stands the keeper off the pitch beside its goal (``KEEPER_ASIDE``), for
-shots at an empty goal. Both are drawn as usual first, so a seed names the same start either way.
+shots at an empty goal, and ``options={"keeper_forward_max_m": d}`` keeps the keeper at most ``d`` in
+front of its line (negative: inside the goal), to leave room for a ball placed close to the goal. All
+are drawn as usual first, so a seed names the same start either way.
 ``shooter = "launcher"``: the ball is rolled at the reset along a ``Shot`` (from
 ``reset(options={"shot": ...})`` or drawn from ``PenaltyEnvConfig.shots``); the striker stands aside,
 ``LAUNCHER_STRIKER_OFFSET_M`` behind and to the side of the ball, holding its ready pose, and its
@@ -20,7 +22,7 @@ import numpy as np
 from robosoccer.config import PenaltyEnvConfig, Range
 from robosoccer.rules.referee import GOAL
 from robosoccer.rules.shots import Shot, draw_shot
-from robosoccer.sim.field import FIELD_LENGTH_M, FIELD_WIDTH_M, GOAL_LINE_X_M, PENALTY_MARK_X_M
+from robosoccer.sim.field import FIELD_LENGTH_M, FIELD_WIDTH_M, GOAL_DEPTH_M, GOAL_LINE_X_M, PENALTY_MARK_X_M
 from robosoccer.sim.scene import KEEPER, STRIKER, StartPose
 
 LAUNCHER_STRIKER_OFFSET_M = (0.6, 0.8)  # behind the ball (+x), and to the side away from the field's centre
@@ -82,9 +84,23 @@ def draw_start(
         np.pi + _draw(rng, s.striker_yaw_rad),
     )
     keeper = _keeper_start(rng, config, goal_line_x_m)
+    if options.get("keeper_forward_max_m") is not None:
+        limit = _keeper_forward_limit(options["keeper_forward_max_m"])
+        keeper = StartPose(min(keeper.x_m, goal_line_x_m + limit), keeper.y_m, keeper.yaw_rad)
     if options.get("keeper") == "aside":
         keeper = KEEPER_ASIDE
     return Start((ball_x, ball_y), (0.0, 0.0), {STRIKER: striker, KEEPER: keeper}, None)
+
+
+def _keeper_forward_limit(value) -> float:
+    try:
+        limit = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"options['keeper_forward_max_m'] must be a number of metres, got {value!r}") from None
+    if not -GOAL_DEPTH_M < limit < FIELD_LENGTH_M / 2:  # inside the goal at most as deep as its net
+        raise ValueError(f"options['keeper_forward_max_m'] must lie in (-{GOAL_DEPTH_M}, {FIELD_LENGTH_M / 2}), "
+                         f"got {value!r}")
+    return limit
 
 
 def _ball_on_the_pitch(value) -> tuple[float, float]:

@@ -6,7 +6,8 @@ the keeper, and the paper's objective for a shot direction. Geometry only: no ph
   must strafe the rest first at ``strafe_speed_mps``. The ball needs its distance over its speed to
   reach the line.
 - T is the point of the goal mouth with the most time to spare (keeper's time minus the ball's),
-  kept inside the posts by the ball's radius plus a margin that grows with the distance and the kick's
+  kept inside the posts (where the whole ball is over the line: ``exit_y``, which matters for oblique
+  shots from close in) by the ball's radius plus a margin that grows with the distance and the kick's
   angular spread (``spread_deg``, one standard deviation, measured from simulated kicks), so that a
   shot aimed at T still goes in when it strays by ``spread_sigmas`` standard deviations.
 - The objective of a proposed ball direction (the paper's eq. 3-5): sec^2(a) for the angle a between
@@ -17,6 +18,7 @@ the keeper, and the paper's objective for a shot direction. Geometry only: no ph
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,12 +30,15 @@ AWAY_VALUE = 1e6  # the objective of a direction at or past 90 degrees from T
 
 @dataclass(frozen=True)
 class KeeperReach:
-    """How fast the keeper covers its goal line (defaults: our skills' promises, see sim/skills)."""
+    """How fast the keeper covers its goal line. The dive's figures are measured
+    (``scripts/measure_dive_reach.py``: the body reaches 0.45 m to its side 0.38 s into dive_left,
+    0.75 m after 0.68 s, median of 5 seeds); the reaction is the keeper's two sightings 0.2 s apart and a
+    control step to decide; the strafe speed is what the gait checks promise at least (4-5 cm/s)."""
 
     reaction_s: float = 0.3
-    dive_reach_m: float = 0.45  # dive_left/right reach at least this far (falls.DIVE_MIN_REACH_M)
-    dive_time_s: float = 0.8  # from the decision to the body lying across that reach
-    strafe_speed_mps: float = 0.05  # one strafe cycle moves at least 4 cm/s (gait checks)
+    dive_reach_m: float = 0.75
+    dive_time_s: float = 0.7  # from the decision to the body reaching dive_reach_m
+    strafe_speed_mps: float = 0.05
 
     def time_to(self, lateral_m: float) -> float:
         """Seconds to put the body ``lateral_m`` to either side of where the keeper stands."""
@@ -59,10 +64,12 @@ def aim_margin(distance_m: float, spread_deg: float, spread_sigmas: float = 1.5)
 
 def best_target(ball_xy, keeper_y_m: float | None, ball_speed_mps: float, spread_deg: float,
                 reach: KeeperReach | None = None, candidates: int = 151, goal_line_x_m: float = GOAL_LINE_X_M,
-                spread_sigmas: float = 1.5) -> Target:
+                spread_sigmas: float = 1.5, allowed: Callable[[np.ndarray], np.ndarray] | None = None) -> Target:
     """The point T on the goal line the keeper needs longest to reach compared with the ball; with no
     keeper (``keeper_y_m`` None) the middle of the goal mouth. The margin can squeeze the mouth to its
-    centre (a far, wild shot): T is then the centre."""
+    centre (a far, wild shot): T is then the centre. ``allowed`` (points' y -> bool mask) leaves out
+    points the striker cannot shoot at (say, where it would have to stand in the goal to face them);
+    when it allows none, all count."""
     if not ball_speed_mps > 0:
         raise ValueError(f"ball_speed_mps must be > 0, got {ball_speed_mps}")
     reach = reach or KeeperReach()
@@ -73,11 +80,25 @@ def best_target(ball_xy, keeper_y_m: float | None, ball_speed_mps: float, spread
     if keeper_y_m is None or half_open == 0.0:
         return Target(0.0, math.inf if keeper_y_m is None else 0.0, margin)
     ys = np.linspace(-half_open, half_open, candidates)
+    ys = ys[np.abs(exit_y(ball, ys, goal_line_x_m)) <= half_open + 1e-12]  # in by the time it is wholly in
+    if ys.size == 0:  # a ball almost on the line far to the side: no straight shot gets wholly in
+        ys = np.array([0.0])
+    if allowed is not None and np.any(mask := np.asarray(allowed(ys), dtype=bool)):
+        ys = ys[mask]
     ball_times = np.hypot(goal_line_x_m - ball[0], ys - ball[1]) / ball_speed_mps
     keeper_times = np.array([reach.time_to(y - keeper_y_m) for y in ys])
     slack = keeper_times - ball_times
     best = int(np.argmax(slack))
     return Target(float(ys[best]), float(slack[best]), margin)
+
+
+def exit_y(ball_xy, line_y, goal_line_x_m: float = GOAL_LINE_X_M):
+    """Where a straight shot from the ball that crosses the goal line at ``line_y`` is when the whole
+    ball is over the line (its centre a radius behind it): an oblique shot drifts on by the radius
+    times the tangent of its angle, towards the post it is heading for."""
+    ball = np.asarray(ball_xy, dtype=np.float64)
+    return np.asarray(line_y, dtype=np.float64) + (np.asarray(line_y) - ball[1]) / (ball[0] - goal_line_x_m) \
+        * BALL_RADIUS_M
 
 
 def direction_to(ball_xy, target: Target, goal_line_x_m: float = GOAL_LINE_X_M) -> float:
