@@ -1,4 +1,4 @@
-"""RSPSO against plain PSO on sphere, Rosenbrock, Rastrigin and Ackley at equal budgets; prints the table.
+"""RSPSO against plain PSO and pyswarms on sphere, Rosenbrock, Rastrigin and Ackley at equal budgets; prints the table.
 
     python scripts/compare_optimisers.py [--dims 2 5 10] [--seeds 30] [--budget-per-dim 500]
 """
