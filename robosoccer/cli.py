@@ -1,4 +1,4 @@
-"""The command line: ``robosoccer play | train keeper|kick | experiment fossel2010|claes2009``.
+"""The command line: ``robosoccer play | train keeper|kick | experiment fossel2010|claes2009|rspso2020``.
 
 Errors in what the user gave (a bad path, config or name) print one line and exit with status 2.
 """
@@ -91,6 +91,17 @@ def build_parser() -> argparse.ArgumentParser:
     claes.add_argument("--out", default="reports/claes2009", help="output directory (default reports/claes2009)")
     claes.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
     claes.add_argument("--no-progress", action="store_true", help="no progress bar")
+    rspso = which.add_parser(
+        "rspso2020", help="RSPSO aiming: success rate by distance, and RSPSO vs PSO vs pyswarms (seed 000)",
+        description="Seed 000's experiment: rspso_striker shoots from each distance on an empty goal and against "
+                    "keeper_rules (success rates with 95% intervals, the paper's figure 2), then RSPSO, plain PSO "
+                    "and pyswarms' GlobalBestPSO at equal budgets on test functions and on the aiming objective. "
+                    "Writes report.md and success_rate.png into --out; resumable.",
+    )
+    rspso.add_argument("--config", default="configs/rspso2020.yaml", help="YAML file (Rspso2020Config)")
+    rspso.add_argument("--out", default="reports/rspso2020", help="output directory (default reports/rspso2020)")
+    rspso.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
+    rspso.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
 
@@ -186,6 +197,21 @@ def _experiment_fossel2010(args: argparse.Namespace) -> int:
     return 0
 
 
+def _experiment_rspso2020(args: argparse.Namespace) -> int:
+    from robosoccer.config import Rspso2020Config
+    from robosoccer.train.rspso2020 import run_rspso2020
+
+    config = load_yaml(args.config, Rspso2020Config)
+    command = f"robosoccer experiment rspso2020 --config {args.config} --out {args.out} --workers {args.workers}"
+    report = run_rspso2020(config, args.out, args.workers, progress=not args.no_progress, command=command)
+    print(f"report: {report}")
+    return 0
+
+
+EXPERIMENTS = {"fossel2010": _experiment_fossel2010, "claes2009": _experiment_claes2009,
+               "rspso2020": _experiment_rspso2020}
+
+
 def main(argv: list[str] | None = None) -> int:
     from robosoccer.agents.policy_files import PolicyFileError
     from robosoccer.agents.registry import UnknownPolicyError
@@ -200,7 +226,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "train":
             return _train_keeper(args) if args.what == "keeper" else _train_kick(args)
         if args.command == "experiment":
-            return _experiment_fossel2010(args) if args.which == "fossel2010" else _experiment_claes2009(args)
+            return EXPERIMENTS[args.which](args)
     except (ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError, QTableError,
             RunDirError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)

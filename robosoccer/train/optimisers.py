@@ -10,8 +10,8 @@ pyswarms (1.3) is run as its users run it: GlobalBestPSO with the same c1, c2 an
 (``STANDARD_PSO``), its own boundary handling, no velocity clamp, budget // particles iterations (so
 the same number of evaluations). It draws from numpy's global generator, so the adapter seeds that from
 the run's Generator and puts the global state back afterwards; and it configures the root logger (a
-``report.log`` in the working directory) unless ``LOG_CFG`` names a logging config, so the adapter
-hands it an empty one.
+``report.log`` in the working directory), on import and with every optimiser, unless ``LOG_CFG`` names a
+logging config, so the adapter imports and runs it with an empty one.
 """
 
 from __future__ import annotations
@@ -87,14 +87,14 @@ def _pyswarms_quiet_and_seeded(rng: np.random.Generator):
 
 def pyswarms_global_best(f, low, high, budget: int, rng: np.random.Generator, particles: int = 20) -> float:
     """pyswarms' GlobalBestPSO on ``f`` over the box, ``budget`` evaluations at most; its best fitness."""
-    from pyswarms.single import GlobalBestPSO
-
     low, high = np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
     if budget < particles:
         raise ValueError(f"budget ({budget}) must cover at least one evaluation per particle ({particles})")
     start = rng.uniform(low, high, size=(particles, low.size))  # the same first swarm as ours
     options = {"c1": STANDARD_PSO.c1, "c2": STANDARD_PSO.c2, "w": STANDARD_PSO.w}
     with _pyswarms_quiet_and_seeded(rng):
+        from pyswarms.single import GlobalBestPSO  # its import configures logging too
+
         optimiser = GlobalBestPSO(n_particles=particles, dimensions=low.size, options=options, bounds=(low, high),
                                   init_pos=start)
         cost, _ = optimiser.optimize(lambda xs: np.array([f(x) for x in xs]), iters=budget // particles,

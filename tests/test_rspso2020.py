@@ -1,0 +1,93 @@
+"""``robosoccer experiment rspso2020`` at a small budget: the report's structure, the figures behind
+it, resuming, and the config's checks."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from robosoccer.config import ConfigError, Rspso2020Config, validate
+from robosoccer.sim.field import GOAL_LINE_X_M
+from robosoccer.train.rspso2020 import ball_position, duel_seed
+
+REPO = Path(__file__).resolve().parents[1]
+OPTIMISERS = ("RSPSO", "PSO", "pyswarms GlobalBestPSO")
+
+
+@pytest.mark.slow
+def test_the_small_experiment_writes_a_complete_report_and_resumes(tmp_path):
+    out = tmp_path / "rspso"
+    env = {**os.environ, "PYTHONWARNINGS": "ignore"}
+    command = [sys.executable, "-m", "robosoccer.cli", "experiment", "rspso2020", "--config",
+               str(REPO / "configs" / "rspso2020_small.yaml"), "--out", str(out), "--workers", "2", "--no-progress"]
+    done = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=600, env=env)
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = (out / "report.md").read_text()
+    for heading in ("## Success rate by distance", "### Against the paper's figures",
+                    "## RSPSO against plain PSO and pyswarms", "### Standard test functions",
+                    "### The aiming objective", "## Config", "Seeds:"):
+        assert heading in report
+    for distance in ("| 0.15 |", "| 1.5 |"):
+        assert distance in report
+    for name in OPTIMISERS:
+        assert f"{name} median" in report
+    assert report.count("the paper says") == 4  # two distances x two opponents
+    figure = np.asarray(Image.open(out / "success_rate.png").convert("RGB"))
+    assert "(success_rate.png)" in report and figure.std() > 10  # a drawn figure, not a blank page
+    results = json.loads((out / "results.json").read_text())
+    for opponent in ("empty", "keeper_rules"):
+        for distance in ("0.15", "1.5"):
+            entry = results["success"][opponent]["by_distance"][distance]
+            assert entry["shots"] == 3 and sum(entry["outcomes"].values()) == 3
+            assert entry["goals"] == entry["outcomes"].get("goal", 0)
+            assert 0.0 <= entry["ci95"][0] <= entry["success_rate"] <= entry["ci95"][1] <= 1.0
+            assert sum(a["shots"] for a in entry["by_angle"].values()) == 3
+    functions = results["optimisers"]["functions"]
+    assert [(r["problem"], r["dims"]) for r in functions] == [("sphere", 2), ("rastrigin", 2)]
+    assert all(len(r["runs"]["pyswarms"]) == 3 for r in functions)
+    assert len(results["optimisers"]["aiming"]) == 2
+    for row in results["optimisers"]["aiming"]:
+        assert all(v >= 1.0 - 1e-9 for o in ("rspso", "pso", "pyswarms") for v in row["runs"][o])  # sec^2 >= 1
+    duels = [r for path in sorted((out / "duels").glob("keeper_rules_*.json")) for r in json.loads(path.read_text())]
+    assert {r["evaluations"] for r in duels} == {60}  # the config's budget, spent on every decision
+    assert not (tmp_path / "report.log").exists()  # pyswarms left no log behind
+    timing = json.loads((out / "timing.json").read_text())
+    again = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=120, env=env)
+    assert again.returncode == 0 and "report:" in again.stdout
+    assert json.loads((out / "timing.json").read_text()) == timing  # nothing was left to run
+    assert (out / "report.md").read_text() == report
+
+
+def test_shots_lie_at_their_distance_and_seeds_do_not_depend_on_the_opponent():
+    x, y = ball_position(1.5, 30.0)
+    assert np.hypot(x - GOAL_LINE_X_M, y) == pytest.approx(1.5) and y == pytest.approx(0.75)
+    seeds = {duel_seed(2020, k, i) for k in range(3) for i in range(50)}
+    assert len(seeds) == 150  # every (distance, shot) its own seed, the same for every opponent
+
+
+@pytest.mark.parametrize(("data", "message"), [
+    ({"distances_m": [0.0, 1.0]}, "distances_m"),
+    ({"angles_deg": [80]}, "angles_deg"),
+    ({"distances_m": [3.5], "angles_deg": [75]}, "touch line"),
+    ({"opponents": ["empty", "empty"]}, "opponents"),
+    ({"env": {"shooter": "launcher"}}, "shooter"),
+    ({"striker": {"min_power": 1.5}}, "striker.min_power"),
+    ({"optimisers": {"dims": [2], "budget_per_dim": 5, "particles": 20}}, "budget_per_dim"),
+])
+def test_bad_configs_name_what_is_wrong(data, message):
+    with pytest.raises(ConfigError, match=message):
+        validate(Rspso2020Config, data)
+
+
+def test_the_shipped_configs_load():
+    from robosoccer.config import load_yaml
+
+    full = load_yaml(REPO / "configs" / "rspso2020.yaml", Rspso2020Config)
+    assert full.distances_m == (0.15, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0) and full.shots_per_distance >= 100
+    assert full.optimisers.seeds == 30
+    load_yaml(REPO / "configs" / "rspso2020_small.yaml", Rspso2020Config)
