@@ -7,7 +7,7 @@ angles_deg: [-60, -30, 0, 30, 60]
 shots_per_distance: 100
 chunk: 20
 opponents: [empty, keeper_rules]
-keeper_room_m: 0.25
+keeper_room_m: 0.45
 max_cycles: 900
 striker:
   budget: 300

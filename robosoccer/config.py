@@ -497,7 +497,8 @@ class Rspso2020Config(StrictModel):
     chunk: int = Field(20, ge=1, description="duels per parallel job")
     opponents: tuple[Literal["empty", "keeper_rules"], ...] = ("empty", "keeper_rules")
     keeper_room_m: float = Field(
-        0.25, ge=0, description="the keeper starts at least this far behind the ball (inside its goal if need be)")
+        0.45, ge=0, description="the keeper starts at least this far behind the ball (inside its goal if need be); "
+        "with 0.25 m its body was in the way of the striker's kick from the closest balls")
     max_cycles: int = Field(900, ge=1, description="control steps per duel before a timeout (15 s at 60 Hz)")
     env: PenaltyEnvConfig = PenaltyEnvConfig(action_mode="skill")
     striker: RSPSOStrikerConfig = RSPSOStrikerConfig()

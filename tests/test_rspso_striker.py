@@ -56,3 +56,27 @@ def test_the_shipped_striker_plays_a_duel(make_env):
         observations, _, _, _, infos = env.step(actions)
     assert env.outcome in {"goal", "save", "wide", "short", "timeout"}
     assert KickModel.load(POLICY_DIR / "kick_model.json").kicks >= 30
+
+
+def test_from_close_in_it_shoots_where_the_whole_ball_gets_in_and_it_can_stand():
+    from robosoccer.agents.rspso_striker import STRIKER_CLEARANCE_M, approach_torso_x
+    from robosoccer.rules.aiming import exit_y
+    from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
+
+    striker = RSPSOStriker(STRAIGHT)
+    striker.reset(np.random.default_rng(2))
+    for ball_y in (-0.3, 0.0, 0.3):
+        ball = np.array([GOAL_LINE_X_M + 0.12, ball_y])
+        aim, power = striker.plan_for(ball, 0.1)
+        target_y = aim * GOAL_INNER_WIDTH_M / 2
+        assert abs(float(exit_y(ball, target_y))) <= GOAL_INNER_WIDTH_M / 2 - BALL_RADIUS_M
+        assert approach_torso_x(ball, target_y) >= GOAL_LINE_X_M + STRIKER_CLEARANCE_M - 1e-6
+
+
+def test_against_a_keeper_it_shoots_hard():
+    striker = RSPSOStriker(STRAIGHT)
+    striker.reset(np.random.default_rng(3))
+    from robosoccer.sim.field import PENALTY_MARK_X_M
+
+    _, power = striker.plan_for(np.array([PENALTY_MARK_X_M, 0.0]), 0.0)
+    assert power > 0.95  # a faster ball leaves the keeper less time

@@ -105,12 +105,21 @@ class RSPSOStriker:
             value += MISS_PENALTY
         return value
 
+    def search(self, ball_xy: np.ndarray, keeper_y: float | None):
+        """RSPSO over (aim, power) for a ball and a keeper in the duel's field frame."""
+        optimiser = RSPSO(self.settings)
+        return optimiser.minimise(lambda z: self.fitness(z, ball_xy, keeper_y), np.array([-1.0, self.min_power]),
+                                  np.array([1.0, 1.0]), self.budget, self.rng)
+
+    def plan_for(self, ball_xy: np.ndarray, keeper_y: float | None) -> tuple[float, float]:
+        """The (aim, power) RSPSO picks for this ball and keeper."""
+        aim, power = (float(v) for v in self.search(np.asarray(ball_xy, dtype=np.float64), keeper_y).best_x)
+        return aim, power
+
     def plan(self, observation: np.ndarray) -> dict[str, Any]:
         ball_xy, keeper_y = goal_frame(observation)
         keeper = keeper_y if self.use_keeper else None
-        optimiser = RSPSO(self.settings)
-        result = optimiser.minimise(lambda z: self.fitness(z, ball_xy, keeper), np.array([-1.0, self.min_power]),
-                                    np.array([1.0, 1.0]), self.budget, self.rng)
+        result = self.search(ball_xy, keeper)
         aim, power = (float(v) for v in result.best_x)
         target = self.target(ball_xy, keeper, power)
         return {"aim": aim, "power": power, "target_y_m": target.y_m, "slack_s": target.slack_s,
