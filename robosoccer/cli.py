@@ -22,12 +22,24 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _add_set(command: argparse.ArgumentParser) -> None:
+    command.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
+                         help="override one config value (repeatable), e.g. --set max_cycles=600")
+
+
+def _experiment_command(args: argparse.Namespace) -> str:
+    """The command line as a report quotes it, --set overrides included."""
+    return (f"robosoccer experiment {args.which} --config {args.config} --out {args.out} --workers {args.workers}"
+            + "".join(f" --set {item}" for item in args.set))
+
+
 def _add_training_arguments(command: argparse.ArgumentParser, example_config: str) -> None:
     """The arguments every `robosoccer train WHAT` takes."""
     command.add_argument("--config", required=True, help=f"YAML file, e.g. {example_config}")
     command.add_argument("--out", help="run directory (default runs/<config name>)")
     command.add_argument("--episodes", type=_positive_int, help="override the config's episode count")
     command.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_set(command)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -54,6 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
                       help="the striker's kick in skill mode: kick_left, or the learned kick of policies/kick_q.npz "
                            "(default: the config's kick_controller, scripted)")
     play.add_argument("--max-cycles", type=_positive_int, help="control steps before a timeout")
+    _add_set(play)
 
     train = commands.add_parser("train", help="train a policy", description="Train a policy from a YAML config.")
     what = train.add_subparsers(dest="what", required=True, metavar="WHAT")
@@ -81,6 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
     fossel.add_argument("--out", default="reports/fossel2010", help="output directory (default reports/fossel2010)")
     fossel.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
     fossel.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_set(fossel)
     claes = which.add_parser(
         "claes2009", help="the learned kick's grid: Q-learning vs SARSA x selections x alpha x gamma (seed 002)",
         description="Claes 2009's grid: every cell runs several independent kick trainings; writes Table 1, "
@@ -91,6 +105,7 @@ def build_parser() -> argparse.ArgumentParser:
     claes.add_argument("--out", default="reports/claes2009", help="output directory (default reports/claes2009)")
     claes.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
     claes.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_set(claes)
     rspso = which.add_parser(
         "rspso2020", help="RSPSO aiming: success rate by distance, and RSPSO vs PSO vs pyswarms (seed 000)",
         description="Seed 000's experiment: rspso_striker shoots from each distance on an empty goal and against "
@@ -102,6 +117,7 @@ def build_parser() -> argparse.ArgumentParser:
     rspso.add_argument("--out", default="reports/rspso2020", help="output directory (default reports/rspso2020)")
     rspso.add_argument("--workers", type=_positive_int, default=1, help="worker processes (default 1)")
     rspso.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_set(rspso)
     return parser
 
 
@@ -111,7 +127,7 @@ def _play(args: argparse.Namespace) -> int:
     from robosoccer.match import play_duels
     from robosoccer.sim.scene import KEEPER, STRIKER
 
-    config = load_yaml(args.config, PenaltyEnvConfig) if args.config else PenaltyEnvConfig()
+    config = load_yaml(args.config, PenaltyEnvConfig, args.set)
     if args.kick:
         config = config.model_copy(update={"kick_controller": args.kick})
     mode = action_mode_for(args.striker, args.keeper)
@@ -143,7 +159,7 @@ def _train_keeper(args: argparse.Namespace) -> int:
     from robosoccer.config import KeeperTrainConfig
     from robosoccer.train.keeper import train_keeper
 
-    config = load_yaml(args.config, KeeperTrainConfig)
+    config = load_yaml(args.config, KeeperTrainConfig, args.set)
     if args.episodes:
         config = config.model_copy(update={"episodes": args.episodes})
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
@@ -160,7 +176,7 @@ def _train_kick(args: argparse.Namespace) -> int:
     from robosoccer.config import KickTrainConfig
     from robosoccer.train.kick import train_kick
 
-    config = load_yaml(args.config, KickTrainConfig)
+    config = load_yaml(args.config, KickTrainConfig, args.set)
     if args.episodes:
         config = config.model_copy(update={"episodes": args.episodes})
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
@@ -179,8 +195,8 @@ def _experiment_claes2009(args: argparse.Namespace) -> int:
     from robosoccer.config import Claes2009Config
     from robosoccer.train.claes2009 import run_experiment
 
-    config = load_yaml(args.config, Claes2009Config)
-    command = f"robosoccer experiment claes2009 --config {args.config} --out {args.out} --workers {args.workers}"
+    config = load_yaml(args.config, Claes2009Config, args.set)
+    command = _experiment_command(args)
     report = run_experiment(config, args.out, args.workers, progress=not args.no_progress, command=command)
     print(f"report: {report}")
     return 0
@@ -190,8 +206,8 @@ def _experiment_fossel2010(args: argparse.Namespace) -> int:
     from robosoccer.config import Fossel2010Config
     from robosoccer.train.fossel2010 import run_fossel2010
 
-    config = load_yaml(args.config, Fossel2010Config)
-    command = f"robosoccer experiment fossel2010 --config {args.config} --out {args.out} --workers {args.workers}"
+    config = load_yaml(args.config, Fossel2010Config, args.set)
+    command = _experiment_command(args)
     report = run_fossel2010(config, args.out, args.workers, progress=not args.no_progress, command=command)
     print(f"report: {report}")
     return 0
@@ -201,8 +217,8 @@ def _experiment_rspso2020(args: argparse.Namespace) -> int:
     from robosoccer.config import Rspso2020Config
     from robosoccer.train.rspso2020 import run_rspso2020
 
-    config = load_yaml(args.config, Rspso2020Config)
-    command = f"robosoccer experiment rspso2020 --config {args.config} --out {args.out} --workers {args.workers}"
+    config = load_yaml(args.config, Rspso2020Config, args.set)
+    command = _experiment_command(args)
     report = run_rspso2020(config, args.out, args.workers, progress=not args.no_progress, command=command)
     print(f"report: {report}")
     return 0

@@ -6,7 +6,9 @@ out-of-range values are errors naming the key path.
 
 from __future__ import annotations
 
+import copy
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, Literal
 
@@ -162,8 +164,45 @@ def validate(model: type[StrictModel], data: Any, source: str = "config") -> Str
         raise ConfigError(_format_validation_error(error, source)) from None
 
 
-def load_yaml(path: str | Path, model: type[StrictModel]) -> StrictModel:
-    """Read a YAML file with safe_load (tags such as !!python/object are refused) into ``model``."""
+def _yaml_error(error: yaml.YAMLError) -> str:
+    mark = getattr(error, "problem_mark", None)
+    where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark is not None else ""
+    problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+    return f"not valid YAML{where}: {problem}"
+
+
+def apply_overrides(data: Any, overrides: Sequence[str] = ()) -> dict[str, Any]:
+    """``data`` (a mapping, or None) with every ``key.path=value`` of ``overrides`` set; the value is
+    read as YAML (``3``, ``0.5``, ``true``, ``[1, 2]``, ``{low: 0, high: 1}``, or text). Missing
+    sections are created; whether the key exists is for the model to say, naming the path."""
+    data = {} if data is None else data
+    if not isinstance(data, dict):
+        raise ConfigError(f"a config must be a mapping of keys to values, got {type(data).__name__}")
+    data = copy.deepcopy(data)
+    for item in overrides:
+        key, sep, text = item.partition("=")
+        parts = key.strip().split(".")
+        if not sep or not all(parts):
+            raise ConfigError(f"--set {item!r}: expected key.path=value, e.g. --set env.max_cycles=600")
+        try:
+            value = yaml.safe_load(text)
+        except yaml.YAMLError as error:
+            raise ConfigError(f"--set {key}: {_yaml_error(error)}") from None
+        node = data
+        for depth, part in enumerate(parts[:-1]):
+            child = node.setdefault(part, {})
+            if not isinstance(child, dict):
+                raise ConfigError(f"--set {key}: {'.'.join(parts[:depth + 1])} is a value, not a section")
+            node = child
+        node[parts[-1]] = value
+    return data
+
+
+def load_yaml(path: str | Path | None, model: type[StrictModel], overrides: Sequence[str] = ()) -> StrictModel:
+    """Read a YAML file with safe_load (tags such as !!python/object are refused) into ``model``, with
+    ``--set`` style ``overrides`` applied first; no path: the model's defaults plus the overrides."""
+    if path is None:
+        return validate(model, apply_overrides(None, overrides), "--set" if overrides else "defaults")
     path = Path(path)
     try:
         text = path.read_text()
@@ -172,11 +211,9 @@ def load_yaml(path: str | Path, model: type[StrictModel]) -> StrictModel:
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark is not None else ""
-        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
-        raise ConfigError(f"{path}: not valid YAML{where}: {problem}") from None
-    return validate(model, data, str(path))
+        raise ConfigError(f"{path}: {_yaml_error(error)}") from None
+    source = f"{path}" + (" with --set" if overrides else "")
+    return validate(model, apply_overrides(data, overrides), source)
 
 
 # --- the keeper's learners and training runs (robosoccer.learning, robosoccer.train) ------------------

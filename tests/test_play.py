@@ -102,3 +102,18 @@ def test_every_shipped_env_config_validates():
     assert configs
     for path in configs:
         assert load_yaml(path, PenaltyEnvConfig) == PenaltyEnvConfig(), path  # the file states the defaults
+
+
+def test_set_overrides_any_config_value_and_names_a_bad_key(tmp_path, capsys):
+    from robosoccer.config import KeeperTrainConfig, apply_overrides, load_yaml
+
+    config = load_yaml(None, KeeperTrainConfig, ["episodes=7", "q.alpha=0.25", "env.perception.mode=noisy"])
+    assert (config.episodes, config.q.alpha, config.env.perception.mode) == (7, 0.25, "noisy")
+    assert apply_overrides({"a": {"b": 1}}, ["a.c=[1, 2]"]) == {"a": {"b": 1, "c": [1, 2]}}
+    for override, message in (("q.alpah=1", "q.alpah: Extra inputs"), ("episodes=0", "episodes: Input should be"),
+                              ("episodes", "expected key.path=value"), ("episodes.x=1", "episodes is a value")):
+        assert main(["train", "keeper", "--config", "configs/keeper_q.yaml", "--out", str(tmp_path / "r"),
+                     "--set", override]) == 2
+        error = capsys.readouterr().err
+        assert error.count("\n") == 1 and message in error, error
+    assert not (tmp_path / "r").exists()
