@@ -54,18 +54,24 @@ def _outcomes(entry: dict[str, Any]) -> str:
     return ", ".join(f"{name} {count}" for name, count in sorted(entry["outcomes"].items(), key=lambda kv: -kv[1]))
 
 
-def _comparison_verdict(rows: list[dict[str, Any]], what: str) -> str:
-    """Count, per other optimiser, the problems where RSPSO's median is lower / higher."""
+def _comparison_verdict(rows: list[dict[str, Any]], what: str, tie: float = 0.0) -> str:
+    """Count, per other optimiser, the problems where RSPSO's median is lower / higher by more than
+    ``tie``, and the paired runs where RSPSO's best is lower / higher by more than ``tie``."""
     parts = []
     for other in OPTIMISERS[1:]:
-        better = sum(r["rspso"]["median"] < r[other]["median"] for r in rows)
-        worse = sum(r["rspso"]["median"] > r[other]["median"] for r in rows)
-        runs_better = sum(r[f"rspso_better_than_{other}"] for r in rows)
-        runs_worse = sum(r[f"rspso_worse_than_{other}"] for r in rows)
+        better = sum(r["rspso"]["median"] < r[other]["median"] - tie for r in rows)
+        worse = sum(r["rspso"]["median"] > r[other]["median"] + tie for r in rows)
+        pairs = [(a, b) for r in rows for a, b in zip(r["runs"]["rspso"], r["runs"][other], strict=True)]
+        runs_better = sum(a < b - tie for a, b in pairs)
+        runs_worse = sum(a > b + tie for a, b in pairs)
         parts.append(f"against {OPTIMISER_NAMES[other]}, RSPSO's median is lower on {better} and higher on {worse} "
-                     f"of {len(rows)} {what} (ties: {len(rows) - better - worse}); run by run it is better in "
-                     f"{runs_better} and worse in {runs_worse} of {sum(r['seeds'] for r in rows)} paired runs")
+                     f"of {len(rows)} {what} (the rest within {tie:g}: ties); run by run it is better in "
+                     f"{runs_better}, worse in {runs_worse} and tied in {len(pairs) - runs_better - runs_worse} of "
+                     f"{len(pairs)} paired runs")
     return "; ".join(parts) + "."
+
+
+AIM_TIE = 1e-4  # sec^2(a) - 1 is about a^2: 1e-4 is an aim 0.01 rad (0.6 degrees) apart, well inside the kick's spread
 
 
 def _aiming_table(rows: list[dict[str, Any]]) -> list[str]:
@@ -147,7 +153,9 @@ def markdown(config: Rspso2020Config, summary: dict[str, Any], command: str, tim
                   "duels'. Its minimum is about 1 (sec^2 of a perfect aim) plus the small preference for firm "
                   "shots, more when no set-up beats the keeper.", ""]
         lines += _aiming_table(comparison["aiming"])
-        lines += ["", "On the aiming objective " + _comparison_verdict(comparison["aiming"], "situations"), ""]
+        lines += ["", "On the aiming objective " + _comparison_verdict(comparison["aiming"], "situations", AIM_TIE)
+                  + f" A difference below {AIM_TIE:g} in fitness is an aim about 0.6 degrees apart, inside the kick's "
+                  "own spread, so it counts as a tie here.", ""]
     lines += ["## Config", "", "```yaml", yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False).rstrip(),
               "```", ""]
     return "\n".join(lines)
