@@ -1,4 +1,5 @@
-"""The command line: ``robosoccer play | train keeper|kick | experiment fossel2010|claes2009|rspso2020``.
+"""The command line: ``robosoccer play | shootout | replay info|verify|export|view | train keeper|kick |
+experiment fossel2010|claes2009|rspso2020``.
 
 Errors in what the user gave (a bad path, config or name) print one line and exit with status 2.
 """
@@ -31,6 +32,12 @@ def _experiment_command(args: argparse.Namespace) -> str:
     """The command line as a report quotes it, --set overrides included."""
     return (f"robosoccer experiment {args.which} --config {args.config} --out {args.out} --workers {args.workers}"
             + "".join(f" --set {item}" for item in args.set))
+
+
+def _add_recording(command: argparse.ArgumentParser, what: str) -> None:
+    command.add_argument("--replay", help=f"replay file to record (default replays/{what}-<date>-<time>.replay)")
+    command.add_argument("--no-replay", action="store_true", help="do not record a replay")
+    command.add_argument("--json", help="also write the result as JSON to this file")
 
 
 def _add_training_arguments(command: argparse.ArgumentParser, example_config: str) -> None:
@@ -67,6 +74,39 @@ def build_parser() -> argparse.ArgumentParser:
                            "(default: the config's kick_controller, scripted)")
     play.add_argument("--max-cycles", type=_positive_int, help="control steps before a timeout")
     _add_set(play)
+    _add_recording(play, "play")
+
+    shootout = commands.add_parser(
+        "shootout", help="a penalty shootout between two sides, each a striker and a keeper policy",
+        description="Best of 5 kicks each, then sudden death; side A shoots first in every round and both kicks of "
+                    "a round start from the same set piece (seed SEED + round - 1).",
+    )
+    shootout.add_argument("--a-striker", default="rspso_striker", choices=strikers, help="side A's striker")
+    shootout.add_argument("--a-keeper", default="keeper_q", choices=keepers, help="side A's keeper")
+    shootout.add_argument("--b-striker", default="striker_scripted", choices=strikers, help="side B's striker")
+    shootout.add_argument("--b-keeper", default="keeper_rules", choices=keepers, help="side B's keeper")
+    shootout.add_argument("--seed", type=int, default=0, help="seed of the first round (default 0)")
+    shootout.add_argument("--rounds", type=_positive_int, default=5, help="kicks per side before sudden death")
+    shootout.add_argument("--config", help="YAML file with the env settings (PenaltyEnvConfig)")
+    _add_set(shootout)
+    _add_recording(shootout, "shootout")
+
+    replay = commands.add_parser("replay", help="look at, check, export or watch a replay file")
+    action = replay.add_subparsers(dest="replay_command", required=True, metavar="ACTION")
+    info = action.add_parser("info", help="what a replay holds: its duels, outcomes and frames")
+    verify = action.add_parser("verify", help="re-simulate from the seeds and actions and compare the poses exactly")
+    export = action.add_parser("export", help="write the replay as a video (.mp4, .gif) or an interactive page (.html)")
+    view = action.add_parser("view", help="watch in the PyBullet GUI (space play/pause, arrows step and speed, n next "
+                                          "event); needs a display")
+    for command in (info, verify, export, view):
+        command.add_argument("file", help="a .replay file")
+        command.add_argument("--partial", action="store_true",
+                             help="accept an interrupted recording (.partial) and use its complete chunks")
+    export.add_argument("-o", "--out", required=True, help="output file: .mp4, .gif or .html")
+    export.add_argument("--fps", type=float, default=None, help="frames per second (default 15 for video, 10 for html)")
+    export.add_argument("--width", type=_positive_int, default=480, help="video width in pixels (default 480)")
+    export.add_argument("--height", type=_positive_int, default=360, help="video height in pixels (default 360)")
+    view.add_argument("--speed", type=float, default=1.0, help="playback speed (default 1)")
 
     train = commands.add_parser("train", help="train a policy", description="Train a policy from a YAML config.")
     what = train.add_subparsers(dest="what", required=True, metavar="WHAT")
@@ -121,6 +161,35 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _start_recording(args: argparse.Namespace, env, what: str, match: dict):
+    """The recorder for ``args`` (None with --no-replay)."""
+    from pathlib import Path
+
+    from robosoccer.replay.recorder import ReplayRecorder
+
+    if args.no_replay:
+        return None
+    path = Path(args.replay) if args.replay else Path("replays") / f"{what}-{time.strftime('%Y%m%d-%H%M%S')}.replay"
+    if path.suffix != ".replay":
+        raise ConfigError(f"--replay {path}: a replay file's name ends in .replay")
+    return ReplayRecorder(path, env, match=match)
+
+
+def _finish_recording(recorder, result, args: argparse.Namespace) -> None:
+    import json
+    from pathlib import Path
+
+    from robosoccer.agents.policy_files import write_atomically
+
+    if recorder is not None:
+        path = recorder.finish(result.to_dict())
+        print(f"replay: {path} (check it: robosoccer replay verify {path}; watch it: robosoccer replay export "
+              f"{path} -o {path.with_suffix('.gif')})")
+    if args.json:
+        write_atomically(Path(args.json), (json.dumps(result.to_dict(), indent=1) + "\n").encode())
+        print(f"result: {args.json}")
+
+
 def _play(args: argparse.Namespace) -> int:
     from robosoccer.agents.registry import action_mode_for, make_policy
     from robosoccer.envs.penalty import PenaltyEnv
@@ -132,9 +201,13 @@ def _play(args: argparse.Namespace) -> int:
         config = config.model_copy(update={"kick_controller": args.kick})
     mode = action_mode_for(args.striker, args.keeper)
     env = PenaltyEnv(config=config, max_cycles=args.max_cycles, action_mode=mode)
+    recorder = None
     try:
         striker = make_policy(args.striker, env, STRIKER)
         keeper = make_policy(args.keeper, env, KEEPER)
+        recorder = _start_recording(args, env, "play", {"kind": "duels", "striker": args.striker,
+                                                         "keeper": args.keeper, "seed": args.seed,
+                                                         "duels": args.duels})
         duels = f"{args.duels} duel{'s' if args.duels > 1 else ''}"
         print(f"{duels} ({mode} mode): striker {args.striker} vs keeper {args.keeper}, seeds from {args.seed}")
         started = time.perf_counter()
@@ -142,14 +215,98 @@ def _play(args: argparse.Namespace) -> int:
         def report(i, duel):
             print(f"  duel {i + 1}/{args.duels} (seed {duel.seed}): {duel.outcome}", flush=True)
 
-        result = play_duels(env, striker, keeper, args.duels, seed=args.seed, on_duel=report)
+        result = play_duels(env, striker, keeper, args.duels, seed=args.seed, on_duel=report, recorder=recorder)
         wall_s = time.perf_counter() - started
+        print()
+        print(result.table())
+        simulated_s = sum(d.cycles for d in result.duels) / config.control_hz
+        print(f"{simulated_s:.1f} s simulated in {wall_s:.1f} s wall time ({simulated_s / wall_s:.1f}x real time)")
+        _finish_recording(recorder, result, args)
+        recorder = None
     finally:
+        if recorder is not None:  # interrupted: keep what was recorded
+            print(f"replay (interrupted): {recorder.abort()}", file=sys.stderr)
         env.close()
-    print()
-    print(result.table())
-    simulated_s = sum(d.cycles for d in result.duels) / config.control_hz
-    print(f"{simulated_s:.1f} s simulated in {wall_s:.1f} s wall time ({simulated_s / wall_s:.1f}x real time)")
+    return 0
+
+
+def _shootout(args: argparse.Namespace) -> int:
+    from robosoccer.agents.registry import action_mode_for, make_policy
+    from robosoccer.envs.penalty import PenaltyEnv
+    from robosoccer.match import Side, play_shootout
+    from robosoccer.sim.scene import KEEPER, STRIKER
+
+    config = load_yaml(args.config, PenaltyEnvConfig, args.set)
+    modes = {action_mode_for(args.a_striker, args.b_keeper), action_mode_for(args.b_striker, args.a_keeper)}
+    if len(modes) > 1:
+        raise ConfigError("the two pairings need different action modes: pick four policies of one mode")
+    mode = modes.pop()
+    env = PenaltyEnv(config=config, action_mode=mode)
+    recorder = None
+    try:
+        side_a = Side("A", make_policy(args.a_striker, env, STRIKER), make_policy(args.a_keeper, env, KEEPER))
+        side_b = Side("B", make_policy(args.b_striker, env, STRIKER), make_policy(args.b_keeper, env, KEEPER))
+        recorder = _start_recording(args, env, "shootout", {
+            "kind": "shootout", "seed": args.seed, "rounds": args.rounds,
+            "sides": {"A": {"striker": args.a_striker, "keeper": args.a_keeper},
+                      "B": {"striker": args.b_striker, "keeper": args.b_keeper}}})
+        print(f"shootout ({mode} mode): A = {args.a_striker} + {args.a_keeper}, B = {args.b_striker} + "
+              f"{args.b_keeper}; best of {args.rounds}, then sudden death")
+
+        def report(kick, result):
+            print(f"  round {kick.round}{' (sudden death)' if kick.sudden_death else ''}: {kick.shooter} shoots, "
+                  f"{kick.duel.outcome}  ({result.goals('A')}-{result.goals('B')})", flush=True)
+
+        result = play_shootout(env, side_a, side_b, seed=args.seed, rounds=args.rounds, recorder=recorder,
+                               on_kick=report)
+        print()
+        print(result.table())
+        _finish_recording(recorder, result, args)
+        recorder = None
+    finally:
+        if recorder is not None:
+            print(f"replay (interrupted): {recorder.abort()}", file=sys.stderr)
+        env.close()
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robosoccer.replay.format import load_replay
+
+    replay = load_replay(args.file, allow_partial=args.partial)
+    if args.replay_command == "info":
+        header = replay.header
+        print(f"{replay.path}: robosoccer replay v{header['version']}, {header['action_mode']} mode, "
+              f"{len(replay.duels)} duel(s){'' if replay.complete else ' (an interrupted recording)'}")
+        for duel in replay.duels:
+            outcome = (duel.end or {}).get("outcome") or "unfinished"
+            print(f"  duel {duel.index + 1}: seed {duel.start['seed']}, {duel.start.get('striker', '?')} vs "
+                  f"{duel.start.get('keeper', '?')}: {outcome}, {duel.frames} frames, {len(duel.decisions)} decisions")
+        return 0
+    if args.replay_command == "verify":
+        from robosoccer.replay.verify import verify_replay
+
+        verification = verify_replay(replay, progress=True)
+        print(verification.summary())
+        return 0 if verification.exact else 1
+    if args.replay_command == "view":
+        from robosoccer.replay.viewer import view
+
+        view(replay, speed=args.speed)
+        return 0
+    out = Path(args.out)
+    if out.suffix.lower() == ".html":
+        from robosoccer.replay.html import export_html
+
+        path = export_html(replay, out, fps=args.fps or 10.0, progress=True)
+    else:
+        from robosoccer.replay.viewer import export_video
+
+        path = export_video(replay, out, fps=args.fps or 15.0, width_px=args.width, height_px=args.height,
+                            progress=True)
+    print(f"wrote {path}")
     return 0
 
 
@@ -232,6 +389,8 @@ def main(argv: list[str] | None = None) -> int:
     from robosoccer.agents.policy_files import PolicyFileError
     from robosoccer.agents.registry import UnknownPolicyError
     from robosoccer.learning.qtable import QTableError
+    from robosoccer.replay.format import ReplayError
+    from robosoccer.replay.viewer import NoDisplayError
     from robosoccer.sim.world import DisplayUnavailableError
     from robosoccer.train.runs import RunDirError
 
@@ -239,12 +398,16 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.command == "play":
             return _play(args)
+        if args.command == "shootout":
+            return _shootout(args)
+        if args.command == "replay":
+            return _replay(args)
         if args.command == "train":
             return _train_keeper(args) if args.what == "keeper" else _train_kick(args)
         if args.command == "experiment":
             return EXPERIMENTS[args.which](args)
     except (ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError, QTableError,
-            RunDirError) as error:
+            RunDirError, ReplayError, NoDisplayError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader went away (e.g. `| head`): nothing left to say

@@ -138,6 +138,7 @@ class DQNKeeper:
         features = keeper_features(info)
         mask = np.asarray(info["action_mask"], dtype=bool)
         values = self.q_values(features)
+        self._last = {"q_values": [float(v) for v in values]}
         if self.learning:
             action = selection.epsilon_greedy(values, self.epsilon(), self.rng, mask)
             self._episode.append((features, action, mask))
@@ -146,6 +147,10 @@ class DQNKeeper:
             action = selection.greedy(values, self.rng, mask)
         self.decisions += 1
         return action
+
+    def explain(self) -> dict[str, Any]:
+        """For a replay: the Q-values of its last decision."""
+        return dict(getattr(self, "_last", {}))
 
     def end_episode(self, reward: float) -> None:
         """Store the episode's n-step returns (the only reward comes at the end), then learn."""

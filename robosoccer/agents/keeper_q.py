@@ -78,10 +78,16 @@ class QKeeper:
             return STAND_STILL  # the same MDP step goes on
         if self.learning and self._previous is not None:
             self.table.q_learning_update(*self._previous, 0.0, state, mask)
-        action = self._select(self.table.values(state), mask)
+        values = self.table.values(state)
+        action = self._select(values, mask)
+        self._last = {"state": list(state), "q_values": [float(v) for v in values]}
         self._previous = (state, action)
         self.decisions += 1
         return action
+
+    def explain(self) -> dict[str, Any]:
+        """For a replay: the state of its last decision and the Q-values it chose from."""
+        return dict(getattr(self, "_last", {}))
 
     def end_episode(self, reward: float) -> None:
         """The terminal update of the last decision with the episode's reward."""

@@ -58,6 +58,10 @@ class RulesKeeper:
             return ACTION["stand_still"]
         return action
 
+    def explain(self) -> dict[str, Any]:
+        """For a replay: the step of the five it is in after its decision."""
+        return {"rules_step": self.step}
+
     # step 1 and 2
     def _watch(self, info: dict[str, Any], ball: dict[str, Any]) -> int:
         s = self.settings

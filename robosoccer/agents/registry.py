@@ -73,7 +73,7 @@ POLICIES: dict[str, PolicyEntry] = {
     "random": PolicyEntry(lambda env, agent: RandomPolicy(env.action_space(agent)), None, (STRIKER, KEEPER),
                           "uniform random actions"),
 }
-ROLE_DEFAULTS = {STRIKER: "striker_scripted", KEEPER: "keeper_rules"}
+ROLE_DEFAULTS = {STRIKER: "rspso_striker", KEEPER: "keeper_q"}  # the shipped trained ones
 
 
 class UnknownPolicyError(ValueError):

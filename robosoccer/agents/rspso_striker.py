@@ -126,6 +126,10 @@ class RSPSOStriker:
                 "fitness": result.best_f, "evaluations": result.evaluations, "keeper_y_m": keeper_y,
                 "ball_xy_m": [float(v) for v in ball_xy]}
 
+    def explain(self) -> dict[str, Any]:
+        """For a replay: the set-up RSPSO chose, its target T and fitness."""
+        return dict(self.decision or {})
+
     def act(self, observation: np.ndarray, info: dict[str, Any]) -> np.ndarray:
         if self.decision is None:
             self.decision = self.plan(observation)

@@ -113,6 +113,9 @@ class PenaltyEnv(ParallelEnv):
         self.cycles = 0
         self.outcome: str | None = None
         self._keeper_asleep = False
+        # Observers (a replay recorder, say) hear of every reset and step: on_reset(env, seed, options)
+        # and on_step(env, actions), called after the env has done its part.
+        self.observers: list[Any] = []
 
     # Spaces are the same objects on every call (PettingZoo's recommendation).
     def observation_space(self, agent: str) -> spaces.Box:
@@ -155,6 +158,8 @@ class PenaltyEnv(ParallelEnv):
         self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
         observations = {a: self._observe(a) for a in self.agents}
         infos = {a: self._info(a, 0.0) for a in self.agents}
+        for observer in self.observers:
+            observer.on_reset(self, seed, options)
         return observations, infos
 
     def step(self, actions: dict[str, Any]):
@@ -187,6 +192,8 @@ class PenaltyEnv(ParallelEnv):
         infos = {a: self._info(a, rewards[a]) for a in self.agents}
         if done:
             self.agents = []
+        for observer in self.observers:
+            observer.on_step(self, actions)
         return observations, rewards, terminations, truncations, infos
 
     def _simulate_control_step(self) -> str | None:

@@ -58,6 +58,15 @@ class Ball:
         self._touched_by = set()
         self._last_contact_s = {}
 
+    def recorded_pose(self) -> np.ndarray:
+        """Position and quaternion (xyzw): what a replay keeps of the ball."""
+        position, orientation = self.client.getBasePositionAndOrientation(self.body_id)
+        return np.array([*position, *orientation])
+
+    def show_recorded_pose(self, pose: np.ndarray) -> None:
+        pose = np.asarray(pose, dtype=np.float64)
+        self.client.resetBasePositionAndOrientation(self.body_id, pose[:3].tolist(), pose[3:7].tolist())
+
     def position_tuple(self) -> tuple[float, float, float]:
         """The centre (m) as a plain tuple: the referee reads it after every physics step."""
         return self.client.getBasePositionAndOrientation(self.body_id)[0]

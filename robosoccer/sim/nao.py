@@ -370,6 +370,20 @@ class Nao:
         """Velocities (rad/s) of the 25 actuated joints, ACTUATED_JOINTS order."""
         return self.read_joints()[1]
 
+    def recorded_pose(self) -> np.ndarray:
+        """What a replay keeps of the robot: the base link's pose as PyBullet holds it (position,
+        quaternion xyzw) and every joint's angle (``JOINTS`` order), 7 + 26 values."""
+        position, orientation = self.client.getBasePositionAndOrientation(self.body_id)
+        joints = [state[0] for state in self.client.getJointStates(self.body_id, self._all_indices)]
+        return np.array([*position, *orientation, *joints])
+
+    def show_recorded_pose(self, pose: np.ndarray) -> None:
+        """Put the robot in a ``recorded_pose`` kinematically (for viewing; velocities are zeroed)."""
+        pose = np.asarray(pose, dtype=np.float64)
+        self.client.resetBasePositionAndOrientation(self.body_id, pose[:3].tolist(), pose[3:7].tolist())
+        self.client.resetJointStatesMultiDof(self.body_id, self._all_indices, [[v] for v in pose[7:].tolist()],
+                                             [[0.0]] * len(self._all_indices))
+
     def _torso_frame(self) -> tuple[np.ndarray, tuple[float, ...]]:
         com_pos, com_orn = self.client.getBasePositionAndOrientation(self.body_id)
         inv_pos, inv_orn = self.client.invertTransform(self._torso_com_offset.tolist(), self._torso_com_offset_orn)

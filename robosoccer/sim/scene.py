@@ -20,6 +20,11 @@ STRIKER = "striker_0"
 KEEPER = "keeper_0"
 
 
+# Shoulders, ankles and neck in a colour per role, so frames and replays tell the robots apart; neither
+# passes the keeper camera's orange-ball test (perception.camera).
+TEAM_COLOURS = {STRIKER: (0.15, 0.35, 0.9, 1.0), KEEPER: (0.85, 0.15, 0.6, 1.0)}
+
+
 @dataclass(frozen=True)
 class StartPose:
     """Planar start of one robot: position (m) and heading (rad) on the field."""
@@ -39,8 +44,10 @@ class PenaltyScene:
         self.field = Field(client)
         self.ball = Ball(client)
         self.robots: dict[str, Nao] = {
-            STRIKER: Nao(client, self.field.ground_id, position=(-3.0, 0.0, 0.0), yaw_rad=np.pi),
-            KEEPER: Nao(client, self.field.ground_id, position=(-4.4, 0.0, 0.0), yaw_rad=0.0),
+            STRIKER: Nao(client, self.field.ground_id, position=(-3.0, 0.0, 0.0), yaw_rad=np.pi,
+                         rgba_accent=TEAM_COLOURS[STRIKER]),
+            KEEPER: Nao(client, self.field.ground_id, position=(-4.4, 0.0, 0.0), yaw_rad=0.0,
+                        rgba_accent=TEAM_COLOURS[KEEPER]),
         }
         self.robot_ids = {name: robot.body_id for name, robot in self.robots.items()}
         self._snapshot = client.saveState()

@@ -1,0 +1,1 @@
+"""Replays: the file format, the recorder (an env observer), re-simulation, and the viewer."""
