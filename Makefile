@@ -3,7 +3,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: play test bench lint clean
+.PHONY: play test bench lint clean browser
 
 $(STAMP): pyproject.toml constraints.txt
 	python3 -m venv $(VENV)
@@ -13,8 +13,14 @@ $(STAMP): pyproject.toml constraints.txt
 play: $(STAMP)
 	$(VENV)/bin/robosoccer play
 
-test: $(STAMP)
+test: $(STAMP) browser
 	$(PY) -m pytest -n 2 -q
+
+# The HTML replay page is tested in headless Chromium: Debian's package, installed once when missing.
+browser:
+	@command -v chromium >/dev/null || { echo "installing Debian's chromium for the replay page's test"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq chromium >/dev/null; }
 
 bench: $(STAMP)
 	$(PY) scripts/bench_env.py

@@ -1,5 +1,6 @@
 # The penalty duel env's settings (robosoccer.config.PenaltyEnvConfig), here at their defaults.
-# Use with: robosoccer play --config configs/penalty.yaml
+# Use with: penalty_v0.parallel_env(config=load_yaml("configs/penalty.yaml", PenaltyEnvConfig)), or as the
+# env: section of configs/match.yaml and configs/shootout.yaml.
 control_hz: 60        # agent decisions per second; must divide the 240 Hz physics rate
 max_cycles: 900       # control steps before a timeout (15 s at 60 Hz)
 start:                # uniform ranges [low, high], drawn at every reset from the env's Generator

@@ -10,7 +10,7 @@ import argparse
 import sys
 import time
 
-from robosoccer.config import ConfigError, PenaltyEnvConfig, load_yaml
+from robosoccer.config import ConfigError, MatchConfig, ShootoutConfig, load_yaml, validate
 
 
 def _positive_int(text: str) -> int:
@@ -60,15 +60,15 @@ def build_parser() -> argparse.ArgumentParser:
         help="play penalty duels between two built-in policies and print the outcomes",
         description="Play N penalty duels (seeds SEED, SEED+1, ...) and print each outcome and the score.",
     )
-    play.add_argument("--duels", type=_positive_int, default=5, help="number of duels (default 5)")
-    play.add_argument("--seed", type=int, default=0, help="seed of the first duel (default 0)")
+    play.add_argument("--duels", type=_positive_int, help="number of duels (default 5)")
+    play.add_argument("--seed", type=int, help="seed of the first duel (default 0)")
     strikers = sorted(n for n, e in POLICIES.items() if STRIKER in e.roles)
     keepers = sorted(n for n, e in POLICIES.items() if KEEPER in e.roles)
-    play.add_argument("--striker", default=ROLE_DEFAULTS[STRIKER], choices=strikers,
-                      help=f"striker policy (default {ROLE_DEFAULTS[STRIKER]})")
-    play.add_argument("--keeper", default=ROLE_DEFAULTS[KEEPER], choices=keepers,
-                      help=f"keeper policy (default {ROLE_DEFAULTS[KEEPER]})")
-    play.add_argument("--config", help="YAML file with the env settings (PenaltyEnvConfig)")
+    play.add_argument("--striker", choices=strikers,
+                      help=f"striker policy (default {ROLE_DEFAULTS[STRIKER]}: aims with RSPSO, shipped kick model)")
+    play.add_argument("--keeper", choices=keepers,
+                      help=f"keeper policy (default {ROLE_DEFAULTS[KEEPER]}: the shipped Q-learning keeper)")
+    play.add_argument("--config", help="YAML file (MatchConfig, e.g. configs/match.yaml); the flags override it")
     play.add_argument("--kick", choices=("scripted", "learned"),
                       help="the striker's kick in skill mode: kick_left, or the learned kick of policies/kick_q.npz "
                            "(default: the config's kick_controller, scripted)")
@@ -81,13 +81,16 @@ def build_parser() -> argparse.ArgumentParser:
         description="Best of 5 kicks each, then sudden death; side A shoots first in every round and both kicks of "
                     "a round start from the same set piece (seed SEED + round - 1).",
     )
-    shootout.add_argument("--a-striker", default="rspso_striker", choices=strikers, help="side A's striker")
-    shootout.add_argument("--a-keeper", default="keeper_q", choices=keepers, help="side A's keeper")
-    shootout.add_argument("--b-striker", default="striker_scripted", choices=strikers, help="side B's striker")
-    shootout.add_argument("--b-keeper", default="keeper_rules", choices=keepers, help="side B's keeper")
-    shootout.add_argument("--seed", type=int, default=0, help="seed of the first round (default 0)")
-    shootout.add_argument("--rounds", type=_positive_int, default=5, help="kicks per side before sudden death")
-    shootout.add_argument("--config", help="YAML file with the env settings (PenaltyEnvConfig)")
+    for side in ("a", "b"):
+        shootout.add_argument(f"--{side}-striker", choices=strikers, help=f"side {side.upper()}'s striker")
+        shootout.add_argument(f"--{side}-keeper", choices=keepers, help=f"side {side.upper()}'s keeper")
+    shootout.add_argument("--seed", type=int, help="seed of the first round (default 0)")
+    shootout.add_argument("--rounds", type=_positive_int, help="kicks per side before sudden death (default 5)")
+    shootout.add_argument("--max-rounds", type=_positive_int,
+                          help="rounds in all, sudden death included, before it is a draw (default 20)")
+    shootout.add_argument("--config", help="YAML file (ShootoutConfig, e.g. configs/shootout.yaml); the flags "
+                                           "override it; defaults: A = rspso_striker + keeper_q, "
+                                           "B = striker_scripted + keeper_rules")
     _add_set(shootout)
     _add_recording(shootout, "shootout")
 
@@ -161,6 +164,12 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _with_flags(config, args: argparse.Namespace, names: tuple[str, ...]):
+    """``config`` with every flag of ``names`` the user gave (not None) put in, checked again."""
+    flags = {n: getattr(args, n) for n in names if getattr(args, n) is not None}
+    return validate(type(config), {**config.model_dump(mode="json"), **flags}, "command line")
+
+
 def _start_recording(args: argparse.Namespace, env, what: str, match: dict):
     """The recorder for ``args`` (None with --no-replay)."""
     from pathlib import Path
@@ -196,9 +205,11 @@ def _play(args: argparse.Namespace) -> int:
     from robosoccer.match import play_duels
     from robosoccer.sim.scene import KEEPER, STRIKER
 
-    config = load_yaml(args.config, PenaltyEnvConfig, args.set)
+    match = _with_flags(load_yaml(args.config, MatchConfig, args.set), args, ("duels", "seed", "striker", "keeper"))
+    config = match.env
     if args.kick:
         config = config.model_copy(update={"kick_controller": args.kick})
+    args.duels, args.seed, args.striker, args.keeper = match.duels, match.seed, match.striker, match.keeper
     mode = action_mode_for(args.striker, args.keeper)
     env = PenaltyEnv(config=config, max_cycles=args.max_cycles, action_mode=mode)
     recorder = None
@@ -236,7 +247,16 @@ def _shootout(args: argparse.Namespace) -> int:
     from robosoccer.match import Side, play_shootout
     from robosoccer.sim.scene import KEEPER, STRIKER
 
-    config = load_yaml(args.config, PenaltyEnvConfig, args.set)
+    data = load_yaml(args.config, ShootoutConfig, args.set).model_dump(mode="json")
+    for side in ("a", "b"):
+        for role in ("striker", "keeper"):
+            if (flag := getattr(args, f"{side}_{role}")) is not None:
+                data[side][role] = flag
+    match = _with_flags(validate(ShootoutConfig, data, "command line"), args, ("seed", "rounds", "max_rounds"))
+    args.a_striker, args.a_keeper, args.b_striker, args.b_keeper = (match.a.striker, match.a.keeper,
+                                                                    match.b.striker, match.b.keeper)
+    args.seed, args.rounds = match.seed, match.rounds
+    config = match.env
     modes = {action_mode_for(args.a_striker, args.b_keeper), action_mode_for(args.b_striker, args.a_keeper)}
     if len(modes) > 1:
         raise ConfigError("the two pairings need different action modes: pick four policies of one mode")
@@ -257,8 +277,8 @@ def _shootout(args: argparse.Namespace) -> int:
             print(f"  round {kick.round}{' (sudden death)' if kick.sudden_death else ''}: {kick.shooter} shoots, "
                   f"{kick.duel.outcome}  ({result.goals('A')}-{result.goals('B')})", flush=True)
 
-        result = play_shootout(env, side_a, side_b, seed=args.seed, rounds=args.rounds, recorder=recorder,
-                               on_kick=report)
+        result = play_shootout(env, side_a, side_b, seed=args.seed, rounds=args.rounds, max_rounds=match.max_rounds,
+                               recorder=recorder, on_kick=report)
         print()
         print(result.table())
         _finish_recording(recorder, result, args)
@@ -275,6 +295,8 @@ def _replay(args: argparse.Namespace) -> int:
 
     from robosoccer.replay.format import load_replay
 
+    if args.replay_command == "export" and Path(args.out).suffix.lower() not in (".mp4", ".gif", ".html"):
+        raise ConfigError(f"-o {args.out}: export writes .mp4, .gif or .html")
     replay = load_replay(args.file, allow_partial=args.partial)
     if args.replay_command == "info":
         header = replay.header
@@ -297,6 +319,13 @@ def _replay(args: argparse.Namespace) -> int:
         view(replay, speed=args.speed)
         return 0
     out = Path(args.out)
+    try:
+        return _export(replay, out, args)
+    except ValueError as error:  # a frame rate or size the export cannot use
+        raise ConfigError(f"replay export: {error}") from None
+
+
+def _export(replay, out, args: argparse.Namespace) -> int:
     if out.suffix.lower() == ".html":
         from robosoccer.replay.html import export_html
 

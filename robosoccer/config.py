@@ -153,7 +153,9 @@ class PenaltyEnvConfig(StrictModel):
 def _format_validation_error(error: ValidationError, source: str) -> str:
     first = error.errors()[0]
     path = ".".join(str(part) for part in first["loc"]) or "<root>"
-    return f"{source}: {path}: {first['msg']} (got {first.get('input')!r})"
+    got = repr(first.get("input"))
+    shown = f" (got {got})" if first["loc"] and len(got) <= 100 else ""  # not a whole section
+    return f"{source}: {path}: {first['msg']}{shown}"
 
 
 def validate(model: type[StrictModel], data: Any, source: str = "config") -> StrictModel:
@@ -214,6 +216,41 @@ def load_yaml(path: str | Path | None, model: type[StrictModel], overrides: Sequ
         raise ConfigError(f"{path}: {_yaml_error(error)}") from None
     source = f"{path}" + (" with --set" if overrides else "")
     return validate(model, apply_overrides(data, overrides), source)
+
+
+# --- matches (robosoccer.match, `robosoccer play` and `robosoccer shootout`) ---------------------------
+class MatchConfig(StrictModel):
+    """``robosoccer play --config`` (configs/match.yaml): N duels between two built-in policies. The
+    command's own flags (--duels, --striker, ...) override these."""
+
+    striker: str = Field("rspso_striker", min_length=1, description="a striker policy (robosoccer play --help)")
+    keeper: str = Field("keeper_q", min_length=1, description="a keeper policy")
+    duels: int = Field(5, ge=1)
+    seed: int = Field(0, ge=0, description="seed of the first duel; duel i has seed + i")
+    env: PenaltyEnvConfig = PenaltyEnvConfig()
+
+
+class ShootoutSideConfig(StrictModel):
+    striker: str = Field(..., min_length=1)
+    keeper: str = Field(..., min_length=1)
+
+
+class ShootoutConfig(StrictModel):
+    """``robosoccer shootout --config`` (configs/shootout.yaml): two sides, best of ``rounds`` kicks
+    each, then sudden death up to ``max_rounds`` rounds in all."""
+
+    a: ShootoutSideConfig = ShootoutSideConfig(striker="rspso_striker", keeper="keeper_q")
+    b: ShootoutSideConfig = ShootoutSideConfig(striker="striker_scripted", keeper="keeper_rules")
+    seed: int = Field(0, ge=0)
+    rounds: int = Field(5, ge=1)
+    max_rounds: int = Field(20, ge=1)
+    env: PenaltyEnvConfig = PenaltyEnvConfig()
+
+    @model_validator(mode="after")
+    def _rounds(self) -> ShootoutConfig:
+        if self.max_rounds < self.rounds:
+            raise ValueError(f"max_rounds ({self.max_rounds}) must be at least rounds ({self.rounds})")
+        return self
 
 
 # --- the keeper's learners and training runs (robosoccer.learning, robosoccer.train) ------------------

@@ -84,13 +84,39 @@ def test_bad_input_exits_non_zero_with_one_line(args, message):
 
 
 def test_bad_config_names_the_key(tmp_path, capsys):
-    config = tmp_path / "env.yaml"
-    config.write_text("start:\n  keeper_y_m: {low: 1.0, high: 0.0}\n")
+    config = tmp_path / "match.yaml"
+    config.write_text("env:\n  start:\n    keeper_y_m: {low: 1.0, high: 0.0}\n")
     assert main(["play", "--config", str(config)]) == 2
-    assert "start.keeper_y_m" in capsys.readouterr().err
+    assert "env.start.keeper_y_m" in capsys.readouterr().err
+    for text, message in (("duels: 0\n", "duels: Input should be greater than or equal to 1"),  # out of range
+                          ("duels: many\n", "duels: Input should be a valid integer"),  # a wrong type
+                          ("env:\n  max_cycle: 3\n", "env.max_cycle: Extra inputs are not permitted")):  # unknown
+        config.write_text(text)
+        assert main(["play", "--config", str(config)]) == 2
+        error = capsys.readouterr().err
+        assert message in error and error.count("\n") == 1, error
     config.write_text("!!python/object/apply:os.system ['touch /tmp/pwned']\n")
     assert main(["play", "--config", str(config)]) == 2
     assert "not valid YAML" in capsys.readouterr().err
+
+
+def test_every_shipped_config_validates_with_its_model():
+    from pathlib import Path
+
+    from robosoccer import config as models
+
+    model_of = {"penalty": models.PenaltyEnvConfig, "match": models.MatchConfig, "shootout": models.ShootoutConfig,
+                "keeper_q": models.KeeperTrainConfig, "keeper_dqn": models.KeeperTrainConfig,
+                "kick_q": models.KickTrainConfig, "kick_policy": models.KickTrainConfig,
+                "fossel2010": models.Fossel2010Config, "fossel2010_small": models.Fossel2010Config,
+                "claes2009": models.Claes2009Config, "claes2009_small": models.Claes2009Config,
+                "rspso2020": models.Rspso2020Config, "rspso2020_small": models.Rspso2020Config}
+    paths = sorted((Path(__file__).resolve().parents[1] / "configs").glob("*.yaml"))
+    assert {p.stem for p in paths} == set(model_of)  # a new config file needs its model named here
+    for path in paths:
+        models.load_yaml(path, model_of[path.stem])
+    assert models.load_yaml(paths[0].parent / "match.yaml", models.MatchConfig) == models.MatchConfig()
+    assert models.load_yaml(paths[0].parent / "shootout.yaml", models.ShootoutConfig) == models.ShootoutConfig()
 
 
 def test_every_shipped_env_config_validates():
