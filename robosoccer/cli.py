@@ -7,6 +7,7 @@ Errors in what the user gave (a bad path, config or name) print one line and exi
 from __future__ import annotations
 
 import argparse
+import shlex
 import sys
 import time
 
@@ -181,7 +182,7 @@ def _start_recording(args: argparse.Namespace, env, what: str, match: dict):
     path = Path(args.replay) if args.replay else Path("replays") / f"{what}-{time.strftime('%Y%m%d-%H%M%S')}.replay"
     if path.suffix != ".replay":
         raise ConfigError(f"--replay {path}: a replay file's name ends in .replay")
-    return ReplayRecorder(path, env, match=match)
+    return ReplayRecorder(path, env, match={**match, "command": "robosoccer " + shlex.join(args.argv)})
 
 
 def _finish_recording(recorder, result, args: argparse.Namespace) -> None:
@@ -424,6 +425,7 @@ def main(argv: list[str] | None = None) -> int:
     from robosoccer.train.runs import RunDirError
 
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)  # as given, for the replay's header
     try:
         if args.command == "play":
             return _play(args)

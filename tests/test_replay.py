@@ -206,3 +206,10 @@ def test_a_recording_killed_mid_match_keeps_its_complete_chunks(tmp_path):
     assert frames >= 20 and all(d.frames % 20 == 0 or d.end is not None for d in replay.duels)
     for duel in replay.duels:
         assert np.array_equal(duel.arrays["frame"], np.arange(duel.frames))
+
+
+def test_the_committed_example_replay_loads_and_verifies():
+    replay = load_replay(REPO / "replays" / "example.replay")
+    assert replay.complete and len(replay.duels) == 2
+    assert replay.header["match"]["command"].startswith("robosoccer play")
+    assert verify_replay(replay).exact  # a change to the env or the format that breaks old replays shows here

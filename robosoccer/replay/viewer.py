@@ -77,7 +77,8 @@ def overlay_text(replay: Replay, ref: FrameRef) -> list[str]:
         score["goals"] += 1
     state = decided[0]["outcome"].upper() if decided else "in play"
     return [f"duel {duel.index + 1}/{len(replay.duels)}  {start.get('striker', '?')} vs {start.get('keeper', '?')}",
-            f"t {time_s:5.2f} s  {state}   goals {score['goals']} of {score['duels'] + (1 if decided else 0)}"]
+            f"t {time_s:5.2f} s  {state}   score: {score['goals']} goals in {score['duels'] + (1 if decided else 0)} "
+            "duels"]
 
 
 def _draw_overlay(image: np.ndarray, lines: list[str]) -> np.ndarray:
