@@ -54,7 +54,11 @@ def build_parser() -> argparse.ArgumentParser:
     from robosoccer.agents.registry import POLICIES, ROLE_DEFAULTS
     from robosoccer.sim.scene import KEEPER, STRIKER
 
-    parser = argparse.ArgumentParser(prog="robosoccer", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="robosoccer",
+        description="Penalty duels between two simulated NAO humanoids in PyBullet: play matches and shootouts, "
+                    "record and watch replays, train policies, reproduce the papers' experiments.",
+        epilog="`robosoccer COMMAND --help` says more; errors in what you give exit 2 with one line.")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     play = commands.add_parser(
         "play",
@@ -95,7 +99,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_set(shootout)
     _add_recording(shootout, "shootout")
 
-    replay = commands.add_parser("replay", help="look at, check, export or watch a replay file")
+    replay = commands.add_parser(
+        "replay", help="look at, check, export or watch a replay file",
+        description="Replays are recorded by `robosoccer play` and `robosoccer shootout` (into replays/ by default).")
     action = replay.add_subparsers(dest="replay_command", required=True, metavar="ACTION")
     info = action.add_parser("info", help="what a replay holds: its duels, outcomes and frames")
     verify = action.add_parser("verify", help="re-simulate from the seeds and actions and compare the poses exactly")
