@@ -23,7 +23,7 @@ browser:
 	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq chromium >/dev/null; }
 
 bench: $(STAMP)
-	$(PY) scripts/bench_env.py
+	$(VENV)/bin/robosoccer bench
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check robosoccer tests scripts

@@ -1,4 +1,4 @@
-"""The command line: ``robosoccer play | shootout | replay info|verify|export|view | train keeper|kick |
+"""The command line: ``robosoccer play | shootout | replay info|verify|export|view | bench | train keeper|kick |
 experiment fossel2010|claes2009|rspso2020``.
 
 Errors in what the user gave (a bad path, config or name) print one line and exit with status 2.
@@ -98,6 +98,14 @@ def build_parser() -> argparse.ArgumentParser:
                                            "B = striker_scripted + keeper_rules")
     _add_set(shootout)
     _add_recording(shootout, "shootout")
+
+    bench = commands.add_parser(
+        "bench", help="measure the simulator's, the env's and the training loops' speed on this machine",
+        description="Bare physics against the env on the same trajectory, duels' real-time factor per mode and "
+                    "perception, resets and memory, the head camera, the kick env and its training, and 1 vs 2 "
+                    "worker processes; each against issue 9's targets. A full run takes a few minutes.")
+    bench.add_argument("--json", action="store_true", help="print the figures as JSON")
+    bench.add_argument("--quick", action="store_true", help="tiny samples, seconds in all (noisy figures)")
 
     replay = commands.add_parser(
         "replay", help="look at, check, export or watch a replay file",
@@ -297,6 +305,19 @@ def _shootout(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bench(args: argparse.Namespace) -> int:
+    import json
+
+    from robosoccer.bench import run, table
+
+    def say(text: str) -> None:
+        print(f"bench: {text}", file=sys.stderr, flush=True)
+
+    figures = run(quick=args.quick, progress=say)
+    print(json.dumps(figures, indent=1) if args.json else table(figures))
+    return 0
+
+
 def _replay(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -439,6 +460,8 @@ def main(argv: list[str] | None = None) -> int:
             return _shootout(args)
         if args.command == "replay":
             return _replay(args)
+        if args.command == "bench":
+            return _bench(args)
         if args.command == "train":
             return _train_keeper(args) if args.what == "keeper" else _train_kick(args)
         if args.command == "experiment":

@@ -1,0 +1,316 @@
+"""``robosoccer bench``: how fast the simulator, the env and the training loops run on this machine.
+
+Each figure is measured in this process (one core; PyBullet is single-threaded and torch is held to one
+thread), except the worker scaling, which runs the same evaluation duels in 1 and in 2 processes.
+
+- Bare physics vs the env: the env plays a run of control steps while every call it makes into the
+  robots' motors and poses is logged; then the same world, reset the same way, replays exactly those
+  calls with bare ``stepSimulation`` in between and nothing else. Physics is deterministic, so both
+  runs simulate the very same trajectory, and env time / bare time is the env's own overhead (action
+  checks, skills, the referee after every physics step, touch tracking, perception, observations).
+- A whole duel's real-time factor: simulated seconds per wall second, policies and all.
+- Resets per second and resident memory after 1 and after N resets.
+- The keeper's head camera: frames per second of render + blob detection (both cameras, as a sighting).
+- The kick env: episodes per second with random actions, and the wall time of a kick training run.
+- Evaluation duels per second with 1 and with 2 worker processes.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+import time
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any
+
+import numpy as np
+
+from robosoccer.sim.scene import KEEPER, STRIKER
+
+TARGETS = {"joint_env_over_bare": 1.10, "skill_env_over_bare": 1.15, "skill_truth_real_time_factor": 5.0,
+           "skill_camera_real_time_factor": 2.0, "reset_ms": 5.0, "reset_memory_growth_mb": 10.0,
+           "kick_training_400_s": 180.0, "two_worker_speedup": 1.8}
+
+
+def rss_mb() -> float:
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def _env(action_mode: str, perception: str = "truth", max_cycles: int = 10**9):
+    from robosoccer.config import PenaltyEnvConfig
+    from robosoccer.envs.penalty import PenaltyEnv
+
+    config = PenaltyEnvConfig(action_mode=action_mode, perception={"mode": perception})
+    return PenaltyEnv(config=config, max_cycles=max_cycles)
+
+
+def _policies(env, action_mode: str, source: str):
+    from robosoccer.agents.registry import make_policy
+
+    if action_mode == "skill":
+        return make_policy("striker_scripted", env, STRIKER), make_policy("keeper_rules", env, KEEPER)
+    if source == "scripted":
+        return make_policy("scripted_kick", env, STRIKER), make_policy("stand", env, KEEPER)
+    return make_policy("random", env, STRIKER), make_policy("random", env, KEEPER)
+
+
+class _CallLog:
+    """Wraps the robots' motor and pose calls so a bare run can replay them."""
+
+    def __init__(self, env) -> None:
+        self.env, self.calls, self.step, self.in_reset = env, [], 0, False
+        for agent, robot in env.scene.robots.items():
+            for method in ("set_targets", "reset"):
+                original = getattr(robot, method)
+                setattr(robot, method, self._logged(agent, method, original))
+        reset = env.reset
+
+        def logged_reset(*args, **kwargs):  # what a reset does, the bare run's own reset redoes
+            self.in_reset = True
+            try:
+                return reset(*args, **kwargs)
+            finally:
+                self.in_reset = False
+
+        env.reset = logged_reset
+
+    def _logged(self, agent: str, method: str, original: Callable) -> Callable:
+        def call(*args, **kwargs):
+            if not self.in_reset:
+                self.calls.append((self.step, agent, method, args, kwargs))
+            return original(*args, **kwargs)
+
+        return call
+
+    def detach(self) -> None:
+        self.env.__dict__.pop("reset", None)
+        for robot in self.env.scene.robots.values():
+            for method in ("set_targets", "reset"):
+                robot.__dict__.pop(method, None)
+
+
+def env_and_bare(action_mode: str, source: str, steps: int, seed: int = 0) -> dict[str, float]:
+    """Physics steps per second inside the env and bare, over the same trajectory."""
+    env = _env(action_mode)
+    striker, keeper = _policies(env, action_mode, source)
+    rng = np.random.default_rng(seed)
+    log = _CallLog(env)
+    observations, infos = env.reset(seed=seed)
+    for policy in (striker, keeper):
+        policy.reset(rng)
+    resets, env_s = [], 0.0
+    for k in range(steps):
+        log.step = k
+        if not env.agents:
+            observations, infos = env.reset(seed=seed + k)
+            resets.append(k)
+            for policy in (striker, keeper):
+                policy.reset(rng)
+        actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
+                   KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+        started = time.perf_counter()
+        observations, _, _, _, infos = env.step(actions)
+        env_s += time.perf_counter() - started
+    calls = list(log.calls)
+    log.detach()
+    end_env = _poses(env)
+    env.reset(seed=seed)
+    by_step: dict[int, list] = {}
+    for k, agent, method, args, kwargs in calls:
+        by_step.setdefault(k, []).append((agent, method, args, kwargs))
+    robots, step, substeps = env.scene.robots, env.scene.client.stepSimulation, env.substeps
+    reset_at = set(resets)
+    bare_s = 0.0
+    for k in range(steps):
+        if k in reset_at:
+            env.reset(seed=seed + k)  # untimed, as in the env run
+        started = time.perf_counter()
+        for agent, method, args, kwargs in by_step.get(k, []):
+            getattr(robots[agent], method)(*args, **kwargs)
+        for _ in range(substeps):
+            step()
+        bare_s += time.perf_counter() - started
+    same = bool(np.array_equal(_poses(env), end_env))  # the method's own check: one trajectory, twice
+    env.close()
+    physics_steps = steps * substeps
+    return {"env_physics_steps_per_s": physics_steps / env_s, "bare_physics_steps_per_s": physics_steps / bare_s,
+            "env_over_bare": env_s / bare_s, "same_trajectory": same}
+
+
+def _poses(env) -> np.ndarray:
+    scene = env.scene
+    return np.concatenate([scene.ball.recorded_pose(), *(scene.robots[a].recorded_pose() for a in (STRIKER, KEEPER))])
+
+
+def duel_real_time_factor(action_mode: str, perception: str, duels: int, seed: int = 0) -> dict[str, float]:
+    from robosoccer.match import play_duels
+
+    env = _env(action_mode, perception, max_cycles=900)
+    striker, keeper = _policies(env, action_mode, "scripted")
+    started = time.perf_counter()
+    result = play_duels(env, striker, keeper, duels, seed=seed)
+    wall_s = time.perf_counter() - started
+    env.close()
+    simulated_s = sum(d.cycles for d in result.duels) / env.config.control_hz
+    return {"real_time_factor": simulated_s / wall_s, "duels_per_s": duels / wall_s}
+
+
+def resets(n: int) -> dict[str, float]:
+    env = _env("skill")
+    env.reset(seed=0)
+    after_one = rss_mb()
+    started = time.perf_counter()
+    for seed in range(1, n):
+        env.reset(seed=seed)
+    elapsed = time.perf_counter() - started
+    after_all = rss_mb()
+    env.close()
+    return {"reset_ms": 1000 * elapsed / max(1, n - 1), "rss_mb_after_1": after_one, "rss_mb_after_n": after_all,
+            "reset_memory_growth_mb": after_all - after_one}
+
+
+def camera_fps(frames: int) -> dict[str, float]:
+    from robosoccer.perception.camera import HeadCamera
+
+    env = _env("skill", "camera")
+    env.reset(seed=0)
+    camera = HeadCamera(env.scene.client, env.scene.robots[KEEPER], env.config.perception.camera.width_px,
+                        env.config.perception.camera.height_px)
+    started = time.perf_counter()
+    for k in range(frames):
+        camera.sight(k / 30.0)
+    elapsed = time.perf_counter() - started
+    env.close()
+    return {"sightings_per_s": frames / elapsed}
+
+
+def kick_env_episodes(episodes: int) -> dict[str, float]:
+    from robosoccer.envs.kick import KickEnv
+
+    env = KickEnv()
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    started = time.perf_counter()
+    for e in range(episodes):
+        env.reset(seed=e)
+        done = False
+        while not done:
+            _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+            done = terminated or truncated
+    elapsed = time.perf_counter() - started
+    env.close()
+    return {"episodes_per_s": episodes / elapsed}
+
+
+def kick_training(episodes: int) -> dict[str, float]:
+    from robosoccer.config import KickTrainConfig, load_yaml
+    from robosoccer.train.kick import train_kick
+
+    config = load_yaml(None, KickTrainConfig, [f"episodes={episodes}"])
+    with tempfile.TemporaryDirectory() as folder:
+        started = time.perf_counter()
+        train_kick(config, folder, progress=False)
+        return {"wall_s": time.perf_counter() - started}
+
+
+def _duels_in_this_process(first_seed: int, count: int) -> int:
+    import torch
+
+    torch.set_num_threads(1)
+    from robosoccer.match import play_duels
+
+    env = _env("skill", max_cycles=900)
+    striker, keeper = _policies(env, "skill", "scripted")
+    play_duels(env, striker, keeper, count, seed=first_seed)
+    env.close()
+    return count
+
+
+def worker_scaling(duels: int) -> dict[str, float]:
+    """Evaluation duels per second with 1 and 2 worker processes (the same duels, split in two)."""
+    rates = {}
+    for workers in (1, 2):
+        chunks = [(w * duels // workers, duels // workers) for w in range(workers)]
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            list(pool.map(_duels_in_this_process, [0] * workers, [1] * workers))  # start-up, untimed
+            started = time.perf_counter()
+            done = sum(pool.map(_duels_in_this_process, *zip(*chunks, strict=True)))
+            rates[workers] = done / (time.perf_counter() - started)
+    return {"duels_per_s_1_worker": rates[1], "duels_per_s_2_workers": rates[2],
+            "two_worker_speedup": rates[2] / rates[1]}
+
+
+def run(quick: bool = False, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Every measurement; ``quick`` shrinks them to seconds (for the tests: the figures are then noisy)."""
+    import torch
+
+    torch.set_num_threads(1)
+    say = progress or (lambda text: None)
+    steps, duels, n_resets, frames = (120, 2, 50, 10) if quick else (3000, 10, 5000, 300)
+    kick_episodes, train_episodes, scaling = (2, 2, 2) if quick else (40, 400, 20)
+    figures: dict[str, Any] = {"quick": quick, "cpu_count": os.cpu_count()}
+    for mode, source in (("joint", "random"), ("joint", "scripted"), ("skill", "scripted")):
+        say(f"env vs bare physics, {mode} mode, {source} actions ({steps} control steps)")
+        figures[f"{mode}_{source}"] = env_and_bare(mode, source, steps)
+    for mode, perception in (("joint", "truth"), ("skill", "truth"), ("skill", "noisy"), ("skill", "camera")):
+        say(f"whole duels, {mode} mode, {perception} perception ({duels} duels)")
+        figures[f"duel_{mode}_{perception}"] = duel_real_time_factor(mode, perception, duels)
+    say(f"resets ({n_resets})")
+    figures["resets"] = resets(n_resets)
+    say(f"head camera ({frames} sightings)")
+    figures["camera"] = camera_fps(frames)
+    say(f"kick env ({kick_episodes} random episodes)")
+    figures["kick_env"] = kick_env_episodes(kick_episodes)
+    say(f"kick training ({train_episodes} episodes, configs' defaults)")
+    figures["kick_training"] = {**kick_training(train_episodes), "episodes": train_episodes}
+    say(f"evaluation duels in 1 and 2 worker processes ({scaling} duels)")
+    figures["workers"] = worker_scaling(scaling)
+    figures["targets"] = _against_targets(figures)
+    return figures
+
+
+def _against_targets(f: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    measured = {"joint_env_over_bare": f["joint_random"]["env_over_bare"],
+                "skill_env_over_bare": f["skill_scripted"]["env_over_bare"],
+                "skill_truth_real_time_factor": f["duel_skill_truth"]["real_time_factor"],
+                "skill_camera_real_time_factor": f["duel_skill_camera"]["real_time_factor"],
+                "reset_ms": f["resets"]["reset_ms"], "reset_memory_growth_mb": f["resets"]["reset_memory_growth_mb"],
+                "kick_training_400_s": f["kick_training"]["wall_s"] * 400 / f["kick_training"]["episodes"],
+                "two_worker_speedup": f["workers"]["two_worker_speedup"]}
+    lower_is_better = {"joint_env_over_bare", "skill_env_over_bare", "reset_ms", "reset_memory_growth_mb",
+                       "kick_training_400_s"}
+    return {name: {"measured": value, "target": TARGETS[name],
+                   "met": bool(value <= TARGETS[name] if name in lower_is_better else value >= TARGETS[name])}
+            for name, value in measured.items()}
+
+
+def table(f: dict[str, Any]) -> str:
+    lines = [f"robosoccer bench{' (quick: tiny samples, noisy figures)' if f['quick'] else ''}, "
+             f"{f['cpu_count']} cores, one per measurement", "",
+             "physics steps per second (the same trajectory inside the env and bare):",
+             f"  {'run':<22} {'bare':>9} {'env':>9} {'env/bare time':>14}"]
+    for key in ("joint_random", "joint_scripted", "skill_scripted"):
+        r = f[key]
+        lines.append(f"  {key:<22} {r['bare_physics_steps_per_s']:>9.0f} {r['env_physics_steps_per_s']:>9.0f} "
+                     f"{r['env_over_bare']:>14.3f}" + ("" if r["same_trajectory"] else "  (trajectories differ!)"))
+    lines += ["", "whole duels (simulated seconds per wall second):"]
+    for key in ("duel_joint_truth", "duel_skill_truth", "duel_skill_noisy", "duel_skill_camera"):
+        lines.append(f"  {key[5:]:<22} {f[key]['real_time_factor']:>6.1f}x real time  "
+                     f"({f[key]['duels_per_s']:.2f} duels/s)")
+    r = f["resets"]
+    lines += ["", f"resets: {r['reset_ms']:.2f} ms each; resident memory {r['rss_mb_after_1']:.1f} MB after 1, "
+              f"{r['rss_mb_after_n']:.1f} MB after all ({r['reset_memory_growth_mb']:+.1f} MB)",
+              f"head camera: {f['camera']['sightings_per_s']:.1f} sightings/s (render both cameras + find the ball)",
+              f"kick env: {f['kick_env']['episodes_per_s']:.2f} random episodes/s; kick training "
+              f"{f['kick_training']['episodes']} episodes in {f['kick_training']['wall_s']:.1f} s",
+              f"evaluation duels: {f['workers']['duels_per_s_1_worker']:.2f}/s with 1 worker, "
+              f"{f['workers']['duels_per_s_2_workers']:.2f}/s with 2 ({f['workers']['two_worker_speedup']:.2f}x)",
+              "", "against the targets (issue 9):"]
+    for name, t in f["targets"].items():
+        lines.append(f"  {name:<30} {t['measured']:>9.3f}  target {t['target']:<6g} {'met' if t['met'] else 'NOT met'}")
+    return "\n".join(lines)

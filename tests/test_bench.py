@@ -1,0 +1,22 @@
+"""`robosoccer bench --quick` runs every measurement and reports it against the targets (the figures
+themselves go into notes and docs/performance.md; no timing is asserted here)."""
+
+import json
+
+from robosoccer.cli import main
+
+
+def test_bench_quick_measures_everything_on_one_trajectory(capsys):
+    assert main(["bench", "--quick", "--json"]) == 0
+    figures = json.loads(capsys.readouterr().out)
+    for run in ("joint_random", "joint_scripted", "skill_scripted"):
+        assert figures[run]["same_trajectory"]  # the bare replay simulated exactly what the env did
+        assert figures[run]["bare_physics_steps_per_s"] > 0 and figures[run]["env_over_bare"] > 0
+    for duel in ("duel_joint_truth", "duel_skill_truth", "duel_skill_noisy", "duel_skill_camera"):
+        assert figures[duel]["real_time_factor"] > 0
+    assert figures["resets"]["reset_ms"] > 0 and figures["camera"]["sightings_per_s"] > 0
+    assert figures["workers"]["duels_per_s_2_workers"] > 0
+    assert set(figures["targets"]) == {"joint_env_over_bare", "skill_env_over_bare", "skill_truth_real_time_factor",
+                                       "skill_camera_real_time_factor", "reset_ms", "reset_memory_growth_mb",
+                                       "kick_training_400_s", "two_worker_speedup"}
+    assert all(isinstance(t["met"], bool) for t in figures["targets"].values())
