@@ -147,23 +147,24 @@ def observe(
     left, right = robot.foot_contacts()
     gyro_world = robot.torso_angular_velocity()
     world_to_torso = np.asarray(client.getMatrixFromQuaternion(quaternion)).reshape(3, 3).T
-    parts = (
-        joint_position,
-        joint_velocity,
-        (torso[2],),
-        rpy,
-        world_to_torso @ gyro_world,
-        accelerometer,
-        (float(left), float(right)),
-        (*_to_heading_frame(ball_pos[:2] - torso[:2], yaw), ball_pos[2]),
-        (*_to_heading_frame(ball_vel[:2], yaw), ball_vel[2]),
-        _to_heading_frame(POST_POS_Y_XY - torso[:2], yaw),
-        _to_heading_frame(POST_NEG_Y_XY - torso[:2], yaw),
-        (*_to_heading_frame(opp_torso[:2] - torso[:2], yaw), _wrap(opp_yaw - yaw)),
-        (time_left,),
-    )
-    obs = np.concatenate([np.asarray(p, dtype=np.float32).ravel() for p in parts])
-    return np.clip(obs, _OBS_LOW, _OBS_HIGH)
+    values = [
+        *joint_position.tolist(),
+        *joint_velocity.tolist(),
+        torso[2],
+        *rpy,
+        *(world_to_torso @ gyro_world).tolist(),
+        *np.asarray(accelerometer).tolist(),
+        float(left), float(right),
+        *_to_heading_frame(ball_pos[:2] - torso[:2], yaw).tolist(), ball_pos[2],
+        *_to_heading_frame(ball_vel[:2], yaw).tolist(), ball_vel[2],
+        *_to_heading_frame(POST_POS_Y_XY - torso[:2], yaw).tolist(),
+        *_to_heading_frame(POST_NEG_Y_XY - torso[:2], yaw).tolist(),
+        *_to_heading_frame(opp_torso[:2] - torso[:2], yaw).tolist(), _wrap(opp_yaw - yaw),
+        time_left,
+    ]
+    # One conversion of the float64 values to float32 (the same rounding as converting part by part).
+    obs = np.array(values, dtype=np.float32)
+    return np.minimum(np.maximum(obs, _OBS_LOW, out=obs), _OBS_HIGH, out=obs)
 
 
 def global_state(scene: PenaltyScene, time_left: float) -> np.ndarray:

@@ -247,6 +247,8 @@ class Nao:
         base_info = client.getDynamicsInfo(self.body_id, -1)
         self._torso_com_offset = np.array(base_info[3])
         self._torso_com_offset_orn = tuple(base_info[4])
+        # The CoM-to-torso transform is a constant: inverted once, not at every torso read.
+        self._com_to_torso = client.invertTransform(self._torso_com_offset.tolist(), self._torso_com_offset_orn)
         self._foot_boxes = self._read_foot_boxes()
         self._height_cache: dict[bytes, float] = {}
         self._prev_velocity: np.ndarray | None = None
@@ -341,7 +343,7 @@ class Nao:
             raise ValueError(f"targets_rad has shape {q.shape}, expected ({NUM_ACTUATED},)")
         if not np.all(np.isfinite(q)):
             raise ValueError(f"targets_rad must be finite, got {q}")
-        q = np.clip(q, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD)
+        q = np.minimum(np.maximum(q, ACTUATED_LOWER_RAD), ACTUATED_UPPER_RAD)  # np.clip, without its wrapper's cost
         targets = [*q.tolist(), float(q[self._coupled_source])]
         self.client.setJointMotorControlArray(
             self.body_id,
@@ -386,8 +388,7 @@ class Nao:
 
     def _torso_frame(self) -> tuple[np.ndarray, tuple[float, ...]]:
         com_pos, com_orn = self.client.getBasePositionAndOrientation(self.body_id)
-        inv_pos, inv_orn = self.client.invertTransform(self._torso_com_offset.tolist(), self._torso_com_offset_orn)
-        pos, orn = self.client.multiplyTransforms(com_pos, com_orn, inv_pos, inv_orn)
+        pos, orn = self.client.multiplyTransforms(com_pos, com_orn, *self._com_to_torso)
         return np.array(pos), tuple(orn)
 
     def torso_frame(self) -> tuple[np.ndarray, tuple[float, ...]]:
@@ -412,7 +413,9 @@ class Nao:
         com_pos, com_orn = self.client.getBasePositionAndOrientation(self.body_id)
         rot = np.array(self.client.getMatrixFromQuaternion(com_orn)).reshape(3, 3)
         lever = rot @ (-self._torso_com_offset)  # torso origin relative to the torso's CoM (offset orn is identity)
-        return np.array(v_com) + np.cross(np.array(omega), lever)
+        (w0, w1, w2), (l0, l1, l2) = omega, lever.tolist()
+        # omega x lever, written out: np.cross costs more than the rest of this method for 3-vectors
+        return np.array(v_com) + np.array([w1 * l2 - w2 * l1, w2 * l0 - w0 * l2, w0 * l1 - w1 * l0])
 
     def torso_angular_velocity(self) -> np.ndarray:
         """Angular velocity (rad/s) of the torso, in world axes."""
@@ -507,8 +510,8 @@ class Nao:
 
     def torso_tilt_rad(self) -> float:
         """Angle (rad) between the torso's up axis and the world's z axis."""
-        rot = np.array(self.client.getMatrixFromQuaternion(self._torso_frame()[1])).reshape(3, 3)
-        return float(math.acos(float(np.clip(rot[2, 2], -1.0, 1.0))))
+        up_z = self.client.getMatrixFromQuaternion(self._torso_frame()[1])[8]  # row 2, column 2
+        return math.acos(max(-1.0, min(1.0, up_z)))
 
     def is_fallen(self, threshold_rad: float = 1.0) -> bool:
         """True when the torso is tilted more than threshold_rad from upright."""
