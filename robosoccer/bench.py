@@ -94,7 +94,18 @@ class _CallLog:
                 robot.__dict__.pop(method, None)
 
 
-def env_and_bare(action_mode: str, source: str, steps: int, seed: int = 0) -> dict[str, float]:
+def env_and_bare(action_mode: str, source: str, steps: int, repeats: int = 3) -> dict[str, Any]:
+    """``_env_and_bare_once`` ``repeats`` times (other seeds): the median of each figure. Single runs
+    drift by several percent with the machine's state, more than the env's overhead changes."""
+    runs = [_env_and_bare_once(action_mode, source, steps, seed) for seed in range(repeats)]
+    figures: dict[str, Any] = {key: float(np.median([r[key] for r in runs]))
+                               for key in ("env_physics_steps_per_s", "bare_physics_steps_per_s", "env_over_bare")}
+    figures["env_over_bare_runs"] = [round(r["env_over_bare"], 4) for r in runs]
+    figures["same_trajectory"] = all(r["same_trajectory"] for r in runs)
+    return figures
+
+
+def _env_and_bare_once(action_mode: str, source: str, steps: int, seed: int = 0) -> dict[str, float]:
     """Physics steps per second inside the env and bare, over the same trajectory."""
     env = _env(action_mode)
     striker, keeper = _policies(env, action_mode, source)
@@ -218,28 +229,33 @@ def kick_training(episodes: int) -> dict[str, float]:
         return {"wall_s": time.perf_counter() - started}
 
 
-def _duels_in_this_process(first_seed: int, count: int) -> int:
-    import torch
+_WORKER: dict[str, Any] = {}  # one env and its policies per worker process, made at its first job
 
-    torch.set_num_threads(1)
+
+def _duels_in_this_process(first_seed: int, count: int) -> int:
     from robosoccer.match import play_duels
 
-    env = _env("skill", max_cycles=900)
-    striker, keeper = _policies(env, "skill", "scripted")
-    play_duels(env, striker, keeper, count, seed=first_seed)
-    env.close()
+    if not _WORKER:
+        import torch
+
+        torch.set_num_threads(1)
+        env = _env("skill", max_cycles=900)
+        _WORKER.update(env=env, policies=_policies(env, "skill", "scripted"))
+    play_duels(_WORKER["env"], *_WORKER["policies"], count, seed=first_seed)
     return count
 
 
-def worker_scaling(duels: int) -> dict[str, float]:
-    """Evaluation duels per second with 1 and 2 worker processes (the same duels, split in two)."""
+def worker_scaling(duels: int, chunk: int = 2) -> dict[str, float]:
+    """Evaluation duels per second with 1 and 2 worker processes: the same duels in jobs of ``chunk``
+    duels, handed to whichever worker is free (as the experiments do), so duels of unequal length
+    balance out."""
     rates = {}
+    firsts = list(range(0, duels, chunk))
     for workers in (1, 2):
-        chunks = [(w * duels // workers, duels // workers) for w in range(workers)]
         with ProcessPoolExecutor(max_workers=workers) as pool:
             list(pool.map(_duels_in_this_process, [0] * workers, [1] * workers))  # start-up, untimed
             started = time.perf_counter()
-            done = sum(pool.map(_duels_in_this_process, *zip(*chunks, strict=True)))
+            done = sum(pool.map(_duels_in_this_process, firsts, [min(chunk, duels - f) for f in firsts]))
             rates[workers] = done / (time.perf_counter() - started)
     return {"duels_per_s_1_worker": rates[1], "duels_per_s_2_workers": rates[2],
             "two_worker_speedup": rates[2] / rates[1]}
@@ -251,12 +267,12 @@ def run(quick: bool = False, progress: Callable[[str], None] | None = None) -> d
 
     torch.set_num_threads(1)
     say = progress or (lambda text: None)
-    steps, duels, n_resets, frames = (120, 2, 50, 10) if quick else (3000, 10, 5000, 300)
-    kick_episodes, train_episodes, scaling = (2, 2, 2) if quick else (40, 400, 20)
+    steps, duels, n_resets, frames = (120, 2, 50, 10) if quick else (2000, 10, 5000, 300)
+    kick_episodes, train_episodes, scaling = (2, 2, 2) if quick else (40, 400, 40)
     figures: dict[str, Any] = {"quick": quick, "cpu_count": os.cpu_count()}
     for mode, source in (("joint", "random"), ("joint", "scripted"), ("skill", "scripted")):
-        say(f"env vs bare physics, {mode} mode, {source} actions ({steps} control steps)")
-        figures[f"{mode}_{source}"] = env_and_bare(mode, source, steps)
+        say(f"env vs bare physics, {mode} mode, {source} actions ({steps} control steps, 3 runs unless quick)")
+        figures[f"{mode}_{source}"] = env_and_bare(mode, source, steps, repeats=1 if quick else 3)
     for mode, perception in (("joint", "truth"), ("skill", "truth"), ("skill", "noisy"), ("skill", "camera")):
         say(f"whole duels, {mode} mode, {perception} perception ({duels} duels)")
         figures[f"duel_{mode}_{perception}"] = duel_real_time_factor(mode, perception, duels)
