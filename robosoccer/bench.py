@@ -4,10 +4,11 @@ Each figure is measured in this process (one core; PyBullet is single-threaded a
 thread), except the worker scaling, which runs the same evaluation duels in 1 and in 2 processes.
 
 - Bare physics vs the env: the env plays a run of control steps while every call it makes into the
-  robots' motors and poses is logged; then the same world, reset the same way, replays exactly those
-  calls with bare ``stepSimulation`` in between and nothing else. Physics is deterministic, so both
-  runs simulate the very same trajectory, and env time / bare time is the env's own overhead (action
-  checks, skills, the referee after every physics step, touch tracking, perception, observations).
+  robots' motors and poses is logged; after each step a second world of the same scene, reset the same
+  way, replays exactly those calls with bare ``stepSimulation`` and nothing else. Physics is
+  deterministic, so both simulate the very same trajectory (checked at the end), and env time / bare
+  time is the env's own overhead (action checks, skills, the referee after every physics step, touch
+  tracking, perception, observations).
 - A whole duel's real-time factor: simulated seconds per wall second, policies and all.
 - Resets per second and resident memory after 1 and after N resets.
 - The keeper's head camera: frames per second of render + blob detection (both cameras, as a sighting).
@@ -106,48 +107,44 @@ def env_and_bare(action_mode: str, source: str, steps: int, repeats: int = 3) ->
 
 
 def _env_and_bare_once(action_mode: str, source: str, steps: int, seed: int = 0) -> dict[str, float]:
-    """Physics steps per second inside the env and bare, over the same trajectory."""
-    env = _env(action_mode)
+    """Physics steps per second inside the env and bare, over the same trajectory, interleaved: a second
+    world of the same scene, reset alike, replays each control step's motor and pose calls right after
+    the env made them, with bare ``stepSimulation`` and nothing else. Timing the two step by step in
+    turn cancels the machine's drift (its speed wanders by tens of percent over seconds here)."""
+    env, bare = _env(action_mode), _env(action_mode)
     striker, keeper = _policies(env, action_mode, source)
     rng = np.random.default_rng(seed)
     log = _CallLog(env)
     observations, infos = env.reset(seed=seed)
+    bare.reset(seed=seed)
     for policy in (striker, keeper):
         policy.reset(rng)
-    resets, env_s = [], 0.0
+    robots, step, substeps = bare.scene.robots, bare.scene.client.stepSimulation, bare.substeps
+    env_s = bare_s = 0.0
     for k in range(steps):
         log.step = k
         if not env.agents:
             observations, infos = env.reset(seed=seed + k)
-            resets.append(k)
+            bare.reset(seed=seed + k)
             for policy in (striker, keeper):
                 policy.reset(rng)
         actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
                    KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+        log.calls.clear()
         started = time.perf_counter()
         observations, _, _, _, infos = env.step(actions)
         env_s += time.perf_counter() - started
-    calls = list(log.calls)
-    log.detach()
-    end_env = _poses(env)
-    env.reset(seed=seed)
-    by_step: dict[int, list] = {}
-    for k, agent, method, args, kwargs in calls:
-        by_step.setdefault(k, []).append((agent, method, args, kwargs))
-    robots, step, substeps = env.scene.robots, env.scene.client.stepSimulation, env.substeps
-    reset_at = set(resets)
-    bare_s = 0.0
-    for k in range(steps):
-        if k in reset_at:
-            env.reset(seed=seed + k)  # untimed, as in the env run
+        calls = list(log.calls)
         started = time.perf_counter()
-        for agent, method, args, kwargs in by_step.get(k, []):
+        for _, agent, method, args, kwargs in calls:
             getattr(robots[agent], method)(*args, **kwargs)
         for _ in range(substeps):
             step()
         bare_s += time.perf_counter() - started
-    same = bool(np.array_equal(_poses(env), end_env))  # the method's own check: one trajectory, twice
+    log.detach()
+    same = bool(np.array_equal(_poses(env), _poses(bare)))  # the method's own check: one trajectory, twice
     env.close()
+    bare.close()
     physics_steps = steps * substeps
     return {"env_physics_steps_per_s": physics_steps / env_s, "bare_physics_steps_per_s": physics_steps / bare_s,
             "env_over_bare": env_s / bare_s, "same_trajectory": same}
