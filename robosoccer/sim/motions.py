@@ -24,6 +24,7 @@ are errors naming the file and the keyframe). ``mirror`` turns a left motion int
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -151,10 +152,21 @@ def mirror(motion: Motion, name: str) -> Motion:
 
 
 def load_motion(name_or_path: str | Path) -> Motion:
-    """A motion from ``motion_data/<name>.yaml`` or from a path to a YAML file."""
+    """A motion from ``motion_data/<name>.yaml`` or from a path to a YAML file. The shipped motions are
+    read once per process (a skill starts one every few seconds of a duel; parsing YAML each time was
+    a few percent of a duel's time); a path is read every time, so an edited file is seen."""
     path = Path(name_or_path)
     if path.suffix not in (".yaml", ".yml"):
-        path = MOTION_DIR / f"{name_or_path}.yaml"
+        return _shipped_motion(str(name_or_path))
+    return _read_motion(path)
+
+
+@functools.cache
+def _shipped_motion(name: str) -> Motion:
+    return _read_motion(MOTION_DIR / f"{name}.yaml")
+
+
+def _read_motion(path: Path) -> Motion:
     try:
         data = yaml.safe_load(path.read_text())
     except OSError as error:
