@@ -40,13 +40,13 @@ from robosoccer.envs.render import render_view
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS, JointBuckets, SupportRectangle, zmp_xy
 from robosoccer.sim.field import GOAL_LINE_X_M
 from robosoccer.sim.nao import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
-from robosoccer.sim.world import PHYSICS_HZ
+from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld
 
 FALLEN = "fallen"
 TERMS = ("zmp", "unsupported", "fall", "shot", "goal")
 
 
-class KickEnv(gymnasium.Env):
+class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 30}
 
     def __init__(self, config: KickEnvConfig | None = None, render_mode: str | None = None) -> None:

@@ -22,7 +22,7 @@ from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, PENALTY_MARK_X_M, Field
 from robosoccer.sim.motions import Motion, MotionPlayer, load_motion
 from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, Nao
-from robosoccer.sim.world import PHYSICS_HZ, World
+from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld, World
 
 BALANCE_HZ = 60  # the scripted kick's control rate (the skill bench's and the penalty env's)
 STANCE_FOOT = "r_foot"
@@ -54,7 +54,7 @@ def robot_start(ball_xy: tuple[float, float], behind_m: float, right_m: float, y
     return (ball_xy[0] - (c * behind_m - s * right_m), ball_xy[1] - (s * behind_m + c * right_m))
 
 
-class KickScene:
+class KickScene(OwnsPhysicsWorld):
     def __init__(self, config: KickEnvConfig) -> None:
         self.config = config
         self.world = World()

@@ -48,7 +48,7 @@ from robosoccer.sim.field import BALL_RADIUS_M
 from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, action_to_pose
 from robosoccer.sim.scene import KEEPER, STRIKER, PenaltyScene
 from robosoccer.sim.skills.base import STANDING, posture
-from robosoccer.sim.world import PHYSICS_HZ
+from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld
 
 AGENTS = (STRIKER, KEEPER)
 OPPONENT = {STRIKER: KEEPER, KEEPER: STRIKER}
@@ -58,7 +58,7 @@ class InvalidActionError(ValueError):
     """An action that cannot be sent to the robot; the message names agent, expected and found."""
 
 
-class PenaltyEnv(ParallelEnv):
+class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
     metadata = {"render_modes": ["rgb_array", "human"], "name": "penalty_v0", "render_fps": 60}
 
     def __init__(

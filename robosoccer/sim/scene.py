@@ -14,7 +14,7 @@ import numpy as np
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, Field
 from robosoccer.sim.nao import STAND_POSE_ARRAY, Nao
-from robosoccer.sim.world import World
+from robosoccer.sim.world import OwnsPhysicsWorld, World
 
 STRIKER = "striker_0"
 KEEPER = "keeper_0"
@@ -34,7 +34,7 @@ class StartPose:
     yaw_rad: float
 
 
-class PenaltyScene:
+class PenaltyScene(OwnsPhysicsWorld):
     """Owns the bodies of one duel. ``robots`` maps agent names to their Nao."""
 
     def __init__(self, gui: bool = False) -> None:

@@ -32,11 +32,23 @@ class BoundBulletClient(BulletClient):
                 setattr(self, name, functools.partial(function, physicsClientId=self._client))
 
 
+class OwnsPhysicsWorld:
+    """For classes that own a PyBullet client (directly or through a scene): pickling or copying one
+    would give a second object on the *same* client (the client is a number), whose end disconnects the
+    first one's world too. Refused, with what to do instead."""
+
+    def _refuse(self, *_args, **_kwargs):
+        raise TypeError(f"a {type(self).__name__} owns a PyBullet physics world and cannot be pickled or copied "
+                        "(a copy would share that world): make a new one from the same config instead")
+
+    __reduce_ex__ = __reduce__ = __copy__ = __deepcopy__ = _refuse
+
+
 class DisplayUnavailableError(RuntimeError):
     """Raised when the PyBullet GUI is asked for on a machine without a display."""
 
 
-class World:
+class World(OwnsPhysicsWorld):
     """Owns one BulletClient. DIRECT by default; ``gui=True`` opens the PyBullet window.
 
     Determinism: fixed time step, a fixed solver iteration count and deterministic overlapping pairs,
@@ -70,4 +82,7 @@ class World:
         """Disconnect the client; safe to call twice."""
         if not self._closed:
             self._closed = True
-            self.client.disconnect()
+            try:
+                self.client.disconnect()
+            except p.error:  # already gone (the server went away): nothing left to close
+                pass
