@@ -42,7 +42,7 @@ from robosoccer.envs import penalty_obs, skill_mode
 from robosoccer.envs.render import render_rgb
 from robosoccer.envs.starts import draw_start, end_rewards
 from robosoccer.perception.keeper_view import KeeperPerception
-from robosoccer.rules.referee import TIMEOUT, Referee
+from robosoccer.rules.referee import ABORTED, TIMEOUT, Referee
 from robosoccer.rules.shots import Shot
 from robosoccer.sim.field import BALL_RADIUS_M
 from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, action_to_pose
@@ -56,6 +56,10 @@ OPPONENT = {STRIKER: KEEPER, KEEPER: STRIKER}
 
 class InvalidActionError(ValueError):
     """An action that cannot be sent to the robot; the message names agent, expected and found."""
+
+
+FAULT_DISTANCE_M = 20.0  # no body of a duel gets this far from the centre spot by physics
+FAULT_SPEED_MPS = 50.0  # nor does the ball (the hardest kick here is about 2.5 m/s)
 
 
 class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
@@ -97,7 +101,24 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
                 KEEPER: skill_mode.keeper_action_space(),
             }
         self.state_space = penalty_obs.state_space()
-        self.scene = PenaltyScene(gui=render_mode == "human")
+        self._build_world()
+        self.sample_every = config.control_hz // config.perception.sample_hz
+        self.launcher = config.shooter == "launcher"
+        self.shot: Shot | None = None
+        self.rng = np.random.default_rng()
+        self.cycles = 0
+        self.outcome: str | None = None
+        self.abort_reason: str | None = None
+        self._keeper_asleep = False
+        # Observers (a replay recorder, say) hear of every reset and step: on_reset(env, seed, options)
+        # and on_step(env, actions), called after the env has done its part.
+        self.observers: list[Any] = []
+
+    def _build_world(self) -> None:
+        """The scene and everything that holds its bodies: built once, and again only after a duel was
+        aborted (a non-finite state can survive restoreState in the solver's contact caches)."""
+        config = self.config
+        self.scene = PenaltyScene(gui=self.render_mode == "human")
         if self.action_mode == "skill":
             self.keeper_skills = skill_mode.KeeperSkills(self.scene.robots[KEEPER], self.control_dt_s)
             self.set_piece = skill_mode.StrikerSetPiece(
@@ -106,16 +127,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.referee = Referee(self.scene.field.goal, config.referee)
         keeper = self.scene.robots[KEEPER]
         self.perception = KeeperPerception(config.perception, self.scene.client, keeper, self.scene.ball.body_id)
-        self.sample_every = config.control_hz // config.perception.sample_hz
-        self.launcher = config.shooter == "launcher"
-        self.shot: Shot | None = None
-        self.rng = np.random.default_rng()
-        self.cycles = 0
-        self.outcome: str | None = None
         self._keeper_asleep = False
-        # Observers (a replay recorder, say) hear of every reset and step: on_reset(env, seed, options)
-        # and on_step(env, actions), called after the env has done its part.
-        self.observers: list[Any] = []
 
     # Spaces are the same objects on every call (PettingZoo's recommendation).
     def observation_space(self, agent: str) -> spaces.Box:
@@ -132,6 +144,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
 
     # --- episode -----------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):
+        if self.outcome == ABORTED:
+            self.scene.close()
+            self._build_world()
         if seed is not None:
             self.rng = np.random.default_rng(seed)
         start = draw_start(self.rng, self.config, self.scene.field.goal.line_x_m, options)
@@ -151,6 +166,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.agents = list(AGENTS)
         self.cycles = 0
         self.outcome = None
+        self.abort_reason = None
         if self.action_mode == "skill":
             self.keeper_skills.reset(STAND_POSE_ARRAY)
             self.set_piece.reset(STAND_POSE_ARRAY)
@@ -176,25 +192,47 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             self.scene.robots[agent].set_targets(target)
         outcome = self._simulate_control_step()
         self.cycles += 1
-        if self.cycles % self.sample_every == 0:
-            self.perception.sample(self.scene.time_s, self.rng)
-        for agent in AGENTS:
-            self._accelerometer[agent] = self.scene.robots[agent].imu_acceleration(self.control_dt_s)
+        self.abort_reason = self._physics_fault()
+        if self.abort_reason is not None:
+            outcome = ABORTED
+        else:
+            if self.cycles % self.sample_every == 0:
+                self.perception.sample(self.scene.time_s, self.rng)
+            for agent in AGENTS:
+                self._accelerometer[agent] = self.scene.robots[agent].imu_acceleration(self.control_dt_s)
         timed_out = outcome is None and self.cycles >= self.max_cycles
         if timed_out:
             outcome = TIMEOUT
+        cut_short = timed_out or outcome == ABORTED  # truncated: the duel did not end by the rules
         self.outcome = outcome
         done = outcome is not None
         rewards = self._rewards(outcome)
         observations = {a: self._observe(a) for a in self.agents}
-        terminations = {a: done and not timed_out for a in self.agents}
-        truncations = {a: timed_out for a in self.agents}
+        if outcome == ABORTED:  # what the bodies hold is not physics any more; keep the spaces' promise
+            observations = {a: np.nan_to_num(o, nan=0.0) for a, o in observations.items()}
+        terminations = {a: done and not cut_short for a in self.agents}
+        truncations = {a: cut_short for a in self.agents}
         infos = {a: self._info(a, rewards[a]) for a in self.agents}
         if done:
             self.agents = []
         for observer in self.observers:
             observer.on_step(self, actions)
         return observations, rewards, terminations, truncations, infos
+
+    def _physics_fault(self) -> str | None:
+        """Why the world can no longer be trusted (non-finite or exploded poses), or None."""
+        client = self.scene.client
+        ball, speed = self.scene.ball.position_tuple(), self.scene.ball.velocity_tuple()
+        values = [*ball, *speed]
+        for agent in AGENTS:
+            values += client.getBasePositionAndOrientation(self.scene.robots[agent].body_id)[0]
+        if not all(math.isfinite(v) for v in values):
+            return "a body's pose or the ball's velocity became non-finite"
+        if max(abs(v) for v in values[:3] + values[6:]) > FAULT_DISTANCE_M:
+            return f"a body flew more than {FAULT_DISTANCE_M:g} m from the centre of the field"
+        if max(abs(v) for v in speed) > FAULT_SPEED_MPS:
+            return f"the ball moved faster than {FAULT_SPEED_MPS:g} m/s"
+        return None
 
     def _simulate_control_step(self) -> str | None:
         scene, referee, ball = self.scene, self.referee, self.scene.ball
@@ -263,7 +301,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         return targets
 
     def _rewards(self, outcome: str | None) -> dict[str, float]:
-        if outcome is None:
+        if outcome is None or outcome == ABORTED:  # an aborted duel scores for nobody
             self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
         else:
             standing = posture(self.scene.robots[KEEPER]) == STANDING
@@ -295,6 +333,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             info["ball"] = self.perception.estimate(self.scene.time_s).as_info()
         elif self.shot is not None:
             info["shot"] = self.shot.as_dict()
+        if self.outcome == ABORTED:
+            info["abort_reason"] = self.abort_reason
         if self.outcome is not None:
             info["touches"] = [(t.who, t.time_s) for t in self.scene.ball.touches]
             info["decided_at_s"] = self.referee.decided_at_s

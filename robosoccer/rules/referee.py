@@ -5,7 +5,8 @@ Outcomes (DESIGN.md section 2):
 - ``save``: the keeper touched the ball and it did not go in;
 - ``wide``: the ball crossed the goal line outside the goal, or left the field, untouched by the keeper;
 - ``short``: the ball stopped before the line, untouched by the keeper;
-- ``timeout``: the time limit came first (the env reports it; the referee only decides the others).
+- ``timeout``: the time limit came first (the env reports it; the referee only decides the others);
+- ``aborted``: the physics became non-finite or exploded (the env reports it, with the reason in infos).
 
 The referee is called after every physics step, so a fast ball cannot cross the line between checks:
 at 240 Hz a 10 m/s ball moves 4 cm per step, less than its own 10 cm diameter.
@@ -23,7 +24,8 @@ SAVE = "save"
 WIDE = "wide"
 SHORT = "short"
 TIMEOUT = "timeout"
-OUTCOMES = (GOAL, SAVE, WIDE, SHORT, TIMEOUT)
+ABORTED = "aborted"  # the env's too: the physics became non-finite or exploded (infos say why)
+OUTCOMES = (GOAL, SAVE, WIDE, SHORT, TIMEOUT, ABORTED)
 
 
 class Referee:
