@@ -405,41 +405,25 @@ def _train_kick(args: argparse.Namespace) -> int:
     return 130 if summary.interrupted else 0
 
 
-def _experiment_claes2009(args: argparse.Namespace) -> int:
-    from robosoccer.config import Claes2009Config
-    from robosoccer.train.claes2009 import run_experiment
+def _experiment(args: argparse.Namespace) -> int:
+    """`robosoccer experiment NAME`: every experiment loads its config and runs into --out the same way."""
+    import importlib
 
-    config = load_yaml(args.config, Claes2009Config, args.set)
-    command = _experiment_command(args)
-    report = run_experiment(config, args.out, args.workers, progress=not args.no_progress, command=command)
+    import robosoccer.config as models
+
+    model_name, module_name, runner_name = EXPERIMENTS[args.which]
+    config = load_yaml(args.config, getattr(models, model_name), args.set)
+    run = getattr(importlib.import_module(module_name), runner_name)
+    report = run(config, args.out, args.workers, progress=not args.no_progress, command=_experiment_command(args))
     print(f"report: {report}")
     return 0
 
 
-def _experiment_fossel2010(args: argparse.Namespace) -> int:
-    from robosoccer.config import Fossel2010Config
-    from robosoccer.train.fossel2010 import run_fossel2010
-
-    config = load_yaml(args.config, Fossel2010Config, args.set)
-    command = _experiment_command(args)
-    report = run_fossel2010(config, args.out, args.workers, progress=not args.no_progress, command=command)
-    print(f"report: {report}")
-    return 0
-
-
-def _experiment_rspso2020(args: argparse.Namespace) -> int:
-    from robosoccer.config import Rspso2020Config
-    from robosoccer.train.rspso2020 import run_rspso2020
-
-    config = load_yaml(args.config, Rspso2020Config, args.set)
-    command = _experiment_command(args)
-    report = run_rspso2020(config, args.out, args.workers, progress=not args.no_progress, command=command)
-    print(f"report: {report}")
-    return 0
-
-
-EXPERIMENTS = {"fossel2010": _experiment_fossel2010, "claes2009": _experiment_claes2009,
-               "rspso2020": _experiment_rspso2020}
+EXPERIMENTS = {  # name: (config model, module, its run function)
+    "fossel2010": ("Fossel2010Config", "robosoccer.train.fossel2010", "run_fossel2010"),
+    "claes2009": ("Claes2009Config", "robosoccer.train.claes2009", "run_experiment"),
+    "rspso2020": ("Rspso2020Config", "robosoccer.train.rspso2020", "run_rspso2020"),
+}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -465,7 +449,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "train":
             return _train_keeper(args) if args.what == "keeper" else _train_kick(args)
         if args.command == "experiment":
-            return EXPERIMENTS[args.which](args)
+            return _experiment(args)
     except (ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError, QTableError,
             RunDirError, ReplayError, NoDisplayError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)

@@ -84,10 +84,6 @@ class ReplayRecorder:
         self._in_duel = False
         env.observers.append(self)
 
-    @property
-    def path(self) -> Path:
-        return self.writer.path
-
     # --- what the match tells the recorder -----------------------------------------------------
     def label_next_duel(self, **labels: Any) -> None:
         """Names for the next duel's start record (the policies, a shootout's round and side)."""
