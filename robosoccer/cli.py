@@ -1,5 +1,5 @@
 """The command line: ``robosoccer play | shootout | replay info|verify|export|view | bench | train keeper|kick |
-experiment fossel2010|claes2009|rspso2020``.
+selfplay | experiment fossel2010|claes2009|rspso2020``.
 
 Errors in what the user gave (a bad path, config or name) print one line and exit with status 2.
 """
@@ -140,6 +140,22 @@ def build_parser() -> argparse.ArgumentParser:
                     "episodes.csv and learning_curve.png into --out; rerunning resumes there.",
     )
     _add_training_arguments(kick, "configs/kick_q.yaml")
+
+    selfplay = commands.add_parser(
+        "selfplay", help="alternating self-play of a learning striker and keeper, with a league and Elo ratings",
+        description="Train the striker and the keeper against each other in turns (SelfPlayConfig), each against "
+                    "a league of past checkpoints and the baselines; Elo ratings from evaluation duels. Writes "
+                    "checkpoints, CSV and TensorBoard logs, league.md, league.png and ratings.png into --out; "
+                    "Ctrl-C checkpoints and stops, rerunning resumes. Results are the same for a seed on any "
+                    "number of workers and on Ray.")
+    selfplay.add_argument("--config", default="configs/selfplay.yaml", help="YAML file (default configs/selfplay.yaml)")
+    selfplay.add_argument("--out", help="run directory (default runs/<config name>)")
+    selfplay.add_argument("--workers", type=_positive_int, default=1,
+                          help="local worker processes, or with --ray the CPUs of a local Ray (default 1)")
+    selfplay.add_argument("--ray", metavar="ADDRESS",
+                          help="run the duels on Ray: 'local' starts one here, 'auto' or HOST:PORT joins a cluster")
+    selfplay.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _add_set(selfplay)
 
     experiment = commands.add_parser("experiment", help="reproduce a paper's experiments and write a report")
     which = experiment.add_subparsers(dest="which", required=True, metavar="NAME")
@@ -405,6 +421,28 @@ def _train_kick(args: argparse.Namespace) -> int:
     return 130 if summary.interrupted else 0
 
 
+def _selfplay(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from robosoccer.config import SelfPlayConfig
+    from robosoccer.train.backends import make_backend
+    from robosoccer.train.selfplay import run_selfplay
+
+    config = load_yaml(args.config, SelfPlayConfig, args.set)
+    out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
+    backend = make_backend(args.workers, args.ray)
+    print(f"self-play: {config.phases} phases of {config.duels_per_phase} duels ({config.striker.learner} and "
+          f"{config.keeper.learner}) on {backend.name}, in {out}")
+    started = time.perf_counter()
+    try:
+        summary = run_selfplay(config, out, backend, progress=not args.no_progress)
+    finally:
+        backend.close()
+    print(f"{summary.phases_done} phases, {summary.duels_done} training duels ({time.perf_counter() - started:.0f} s)"
+          + ("" if summary.interrupted else f"; league {out / 'league.md'}"))
+    return 130 if summary.interrupted else 0
+
+
 def _experiment(args: argparse.Namespace) -> int:
     """`robosoccer experiment NAME`: every experiment loads its config and runs into --out the same way."""
     import importlib
@@ -433,6 +471,7 @@ def main(argv: list[str] | None = None) -> int:
     from robosoccer.replay.format import ReplayError
     from robosoccer.replay.viewer import NoDisplayError
     from robosoccer.sim.world import DisplayUnavailableError
+    from robosoccer.train.backends import BackendError
     from robosoccer.train.runs import RunDirError
 
     args = build_parser().parse_args(argv)
@@ -448,10 +487,12 @@ def main(argv: list[str] | None = None) -> int:
             return _bench(args)
         if args.command == "train":
             return _train_keeper(args) if args.what == "keeper" else _train_kick(args)
+        if args.command == "selfplay":
+            return _selfplay(args)
         if args.command == "experiment":
             return _experiment(args)
-    except (ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError, QTableError,
-            RunDirError, ReplayError, NoDisplayError) as error:
+    except (BackendError, ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError,
+            QTableError, RunDirError, ReplayError, NoDisplayError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader went away (e.g. `| head`): nothing left to say

@@ -38,6 +38,7 @@ class DuelResult:
     keeper_fallen: bool
     striker: str = ""
     keeper: str = ""
+    rewards: dict[str, float] = field(default_factory=dict)  # each agent's reward at the end
     wall_s: float = field(default=0.0, compare=False)  # the time it took, not part of what happened
 
     def to_dict(self) -> dict[str, Any]:
@@ -87,7 +88,8 @@ def _note_decisions(recorder, policies: dict[str, Policy], infos: dict[str, Any]
 
 def play_duel(env: PenaltyEnv, striker: Policy, keeper: Policy, seed: int, recorder=None,
               options: dict | None = None) -> DuelResult:
-    """One duel from ``reset(seed)`` to its outcome; the policies draw from their own seeded streams."""
+    """One duel from ``reset(seed)`` to its outcome; the policies draw from their own seeded streams.
+    A policy with ``end_episode`` is given its final reward (a learner learns from it)."""
     started = time.perf_counter()
     if recorder is not None:
         recorder.label_next_duel(striker=_name(striker), keeper=_name(keeper))
@@ -96,11 +98,15 @@ def play_duel(env: PenaltyEnv, striker: Policy, keeper: Policy, seed: int, recor
     striker.reset(np.random.default_rng(policy_seeds[0]))
     keeper.reset(np.random.default_rng(policy_seeds[1]))
     policies = {STRIKER: striker, KEEPER: keeper}
+    rewards = {STRIKER: 0.0, KEEPER: 0.0}
     while env.agents:
         actions = {a: policies[a].act(observations[a], infos[a]) for a in env.agents}
         if recorder is not None:
             _note_decisions(recorder, policies, infos, actions)
-        observations, _, _, _, infos = env.step(actions)
+        observations, rewards, _, _, infos = env.step(actions)
+    for agent, policy in policies.items():
+        if hasattr(policy, "end_episode"):
+            policy.end_episode(float(rewards[agent]))
     last = infos[STRIKER]
     return DuelResult(
         seed=seed,
@@ -112,6 +118,7 @@ def play_duel(env: PenaltyEnv, striker: Policy, keeper: Policy, seed: int, recor
         keeper_fallen=infos[KEEPER]["fallen"],
         striker=_name(striker),
         keeper=_name(keeper),
+        rewards={agent: float(r) for agent, r in rewards.items()},
         wall_s=round(time.perf_counter() - started, 3),
     )
 

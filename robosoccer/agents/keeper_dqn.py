@@ -9,6 +9,10 @@ than n from the end get the discounted outcome itself), a target network synced 
 allowed action, the target net values it),
 epsilon-greedy exploration decaying linearly over episodes. Weights are stored as safetensors
 (no pickle), the run's state (buffer, optimiser) beside them for resuming.
+
+``recorded`` (a list) makes a learning keeper keep its episodes instead of learning from them: self-play's
+workers play with a frozen copy and the learner takes them in duel order (``apply_recorded``), each
+decision followed by the updates it would have made online.
 """
 
 from __future__ import annotations
@@ -116,6 +120,7 @@ class DQNKeeper:
         self.episodes = 0
         self.decisions = 0
         self._episode: list[tuple[np.ndarray, int, np.ndarray]] = []  # (features, action, mask) per decision
+        self.recorded: list[tuple[list, float]] | None = None
         self.card: dict[str, Any] = {}
 
     def epsilon(self) -> float:
@@ -142,7 +147,8 @@ class DQNKeeper:
         if self.learning:
             action = selection.epsilon_greedy(values, self.epsilon(), self.rng, mask)
             self._episode.append((features, action, mask))
-            self._train()
+            if self.recorded is None:
+                self._train()
         else:
             action = selection.greedy(values, self.rng, mask)
         self.decisions += 1
@@ -154,7 +160,9 @@ class DQNKeeper:
 
     def end_episode(self, reward: float) -> None:
         """Store the episode's n-step returns (the only reward comes at the end), then learn."""
-        if self.learning and self._episode:
+        if self.learning and self._episode and self.recorded is not None:
+            self.recorded.append((self._episode, float(reward)))
+        elif self.learning and self._episode:
             s, n, last = self.settings, self.settings.n_step, len(self._episode) - 1
             for t, (features, action, _) in enumerate(self._episode):
                 if last - t < n:  # the end is within n decisions: the discounted outcome, no bootstrap
@@ -166,6 +174,15 @@ class DQNKeeper:
             self.episodes += 1
             self._train()
         self._episode = []
+
+    def apply_recorded(self, episodes: list) -> None:
+        """Learn from episodes a frozen copy recorded, in the order given, as if they had been played here."""
+        for decisions, reward in episodes:
+            self._episode = []
+            for features, action, mask in decisions:
+                self._episode.append((np.asarray(features, np.float32), int(action), np.asarray(mask, bool)))
+                self._train()
+            self.end_episode(reward)
 
     def _train(self) -> None:
         if self.buffer.size >= self.settings.learn_starts:

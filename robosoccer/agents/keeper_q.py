@@ -10,6 +10,9 @@ One MDP step (``hold_until_state_changes``, our reading of the paper's Figure 5)
 until the discrete state changes, so "stand still" is a move to the next state, not a self-loop. Taken
 literally, every 0.25 s hold would be a step of its own, and with gamma = 0.5 each wait in an unchanged
 state would halve the value of waiting, pushing the keeper to dive before it knows where the ball goes.
+
+``recorded`` (a list) makes a learning keeper keep its updates instead of applying them: self-play's
+workers play with a frozen copy and the learner applies them in duel order (``apply_recorded``).
 """
 
 from __future__ import annotations
@@ -52,6 +55,7 @@ class QKeeper:
         self.learning = learning
         self.rng = np.random.default_rng(0)
         self._previous: tuple[tuple[int, ...], int] | None = None
+        self.recorded: list[tuple] | None = None
         self.decisions = 0
         self.card: dict[str, Any] = {}
 
@@ -77,7 +81,7 @@ class QKeeper:
                 and self._previous == (state, STAND_STILL)):
             return STAND_STILL  # the same MDP step goes on
         if self.learning and self._previous is not None:
-            self.table.q_learning_update(*self._previous, 0.0, state, mask)
+            self._update(*self._previous, 0.0, state, mask)
         values = self.table.values(state)
         action = self._select(values, mask)
         self._last = {"state": list(state), "q_values": [float(v) for v in values]}
@@ -92,8 +96,20 @@ class QKeeper:
     def end_episode(self, reward: float) -> None:
         """The terminal update of the last decision with the episode's reward."""
         if self.learning and self._previous is not None:
-            self.table.q_learning_update(*self._previous, float(reward), None)
+            self._update(*self._previous, float(reward), None, None)
         self._previous = None
+
+    def _update(self, state, action: int, reward: float, next_state, next_mask) -> None:
+        if self.recorded is not None:
+            self.recorded.append((state, action, reward, next_state, next_mask))
+        else:
+            self.table.q_learning_update(state, action, reward, next_state, next_mask)
+
+    def apply_recorded(self, updates: list) -> None:
+        """Apply updates a frozen copy recorded, in the order given."""
+        for state, action, reward, next_state, next_mask in updates:
+            self.table.q_learning_update(tuple(state), int(action), float(reward),
+                                         None if next_state is None else tuple(next_state), next_mask)
 
     def cumulated_q(self) -> float:
         """The sum of every value in the table (Fossel's Figure 8)."""

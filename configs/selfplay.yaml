@@ -1,0 +1,33 @@
+# robosoccer selfplay --config configs/selfplay.yaml [--workers 2 | --ray local|auto|HOST:PORT]
+# Alternating self-play (robosoccer.config.SelfPlayConfig): phase 0 trains the keeper, phase 1 the striker, ...
+seed: 0
+phases: 8
+first_role: keeper
+duels_per_phase: 200
+batch_duels: 20          # the learner is frozen within a batch; a checkpoint after each
+latest_share: 0.5        # share of a phase's duels against the newest opponent checkpoint
+eval_duels: 20           # greedy duels of a new member against each member of the other role
+eval_seed: 100000
+final_eval_duels: 200    # at the end: final learners and baselines, every pairing
+elo_k: 16
+initial_rating: 1000
+baseline_strikers: [striker_scripted]
+baseline_keepers: [keeper_rules]
+max_cycles: 600          # 10 s at 60 Hz
+striker:
+  learner: striker_q     # a menu of (aim, power) set-ups, bucketed ball and keeper positions
+  q:
+    alpha: 0.1
+    selection: epsilon_greedy
+    epsilon: 0.2
+keeper:
+  learner: keeper_q      # or keeper_dqn (torch)
+  init: shipped          # start from policies/keeper_q.npz (trained on launched shots); null: untrained
+  q:
+    alpha: 0.5
+    gamma: 0.5
+    selection: softmax
+    tau: 0.5
+env:
+  perception:
+    mode: truth

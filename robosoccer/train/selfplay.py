@@ -1,0 +1,385 @@
+"""``robosoccer selfplay``: alternating self-play of a learning striker and a learning keeper, with a league.
+
+The run directory (``--out``) holds, as it goes:
+- ``config.yaml``: the run's config; rerunning with the same config resumes, another config is refused.
+- ``state.json``: where the run is (phase, batch, duels done), the league with its ratings, the learners'
+  current files and the row counts of the CSVs; rewritten atomically after every batch of duels (the
+  checkpoint). ``learners/``: the two learners as of that checkpoint (files named by checkpoint number,
+  so a crash between writes never mixes two checkpoints).
+- ``league/``: every member's checkpoint (``striker-3.npz`` and its JSON card, ...).
+- ``episodes.csv`` (every training duel), ``evaluations.csv`` (every evaluation duel),
+  ``ratings.csv`` (every member's rating after each phase), ``tensorboard/`` (the same as scalars).
+- At the end: ``league.md`` (the table), ``league.png``, ``ratings.png`` and with ``final_eval_duels``
+  ``final_evaluation.md``.
+
+Resuming (after Ctrl-C, which lets the batch in play finish and checkpoints, or a kill) starts at
+the batch after the last checkpoint; rows written after it are dropped and played again. Every
+duel's seed and every opponent draw derive from the config's seed, the phase and the batch, and the
+learner is frozen within a batch, so a resumed run, or one on more workers or on Ray, produces the
+same league, byte for byte in its CSVs.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from robosoccer.agents.policy_files import POLICY_DIR, write_atomically
+from robosoccer.agents.registry import POLICIES
+from robosoccer.config import SelfPlayConfig
+from robosoccer.train.backends import LocalBackend, RayBackend
+from robosoccer.train.duel_jobs import LEARNERS, SUFFIX, DuelJob, close_envs, learner_spec, run_duel_job
+from robosoccer.train.league import ROLES, League, Member
+from robosoccer.train.runs import RunDirError, read_rows, stop_on_sigint
+
+EPISODE_FIELDS = ("phase", "batch", "duel", "learning", "striker", "keeper", "seed", "outcome", "learner_reward")
+EVALUATION_FIELDS = ("phase", "striker", "keeper", "seed", "outcome")
+RATING_FIELDS = ("phase", "member", "role", "rating", "games")
+OTHER = {"striker": "keeper", "keeper": "striker"}
+
+
+@dataclass
+class RunState:
+    phase: int = 0
+    batch: int = 0
+    duels_done: int = 0  # training duels, over all phases (TensorBoard's step)
+    checkpoint: int = 0
+    league: dict[str, Any] = field(default_factory=dict)
+    learner_files: dict[str, str] = field(default_factory=dict)  # role -> file in learners/
+    dqn_episodes: int = 0
+    rows: dict[str, int] = field(default_factory=lambda: {"episodes": 0, "evaluations": 0, "ratings": 0})
+
+
+@dataclass
+class SelfPlaySummary:
+    run_dir: Path
+    phases_done: int
+    duels_done: int
+    league: League
+    interrupted: bool = False
+    figures: list[Path] = field(default_factory=list)
+
+
+def role_of_phase(config: SelfPlayConfig, phase: int) -> str:
+    return config.first_role if phase % 2 == 0 else OTHER[config.first_role]
+
+
+def learner_kind(config: SelfPlayConfig, role: str) -> str:
+    return config.striker.learner if role == "striker" else config.keeper.learner
+
+
+def _duel_seed(config: SelfPlayConfig, phase: int, batch: int, duel: int) -> int:
+    return int(np.random.SeedSequence(config.seed, spawn_key=(phase, batch, duel)).generate_state(1)[0])
+
+
+def _new_learner(config: SelfPlayConfig, role: str):
+    kind = learner_kind(config, role)
+    if role == "striker":
+        learner = LEARNERS[kind](config.striker.q, learning=True)
+        init = config.striker.init
+    else:
+        settings = config.keeper.q if kind == "keeper_q" else config.keeper.dqn
+        learner = (LEARNERS[kind](settings, learning=True) if kind == "keeper_q"
+                   else LEARNERS[kind](settings, learning=True, seed=config.seed))
+        init = config.keeper.init
+    if init is None:
+        return learner
+    path = POLICY_DIR / f"{kind}{SUFFIX[kind]}" if init == "shipped" else Path(init)
+    loaded = LEARNERS[kind].load(path)
+    loaded.learning = True
+    return loaded
+
+
+def _check_baselines(config: SelfPlayConfig) -> None:
+    from robosoccer.agents.registry import UnknownPolicyError
+    from robosoccer.sim.scene import KEEPER, STRIKER
+
+    for names, agent in ((config.baseline_strikers, STRIKER), (config.baseline_keepers, KEEPER)):
+        for name in names:
+            entry = POLICIES.get(name)
+            if entry is None or agent not in entry.roles or entry.action_mode not in (None, "skill"):
+                raise UnknownPolicyError(f"baseline {name!r} is not a skill-mode {agent.split('_')[0]} policy")
+
+
+class SelfPlayRun:
+    def __init__(self, config: SelfPlayConfig, run_dir: Path, backend: LocalBackend | RayBackend) -> None:
+        self.config = config
+        self.dir = run_dir
+        self.backend = backend
+        self.env_json = config.env.model_dump_json()
+        self.state = RunState()
+        self.league = League(k=config.elo_k)
+        self.learners: dict[str, Any] = {}
+
+    # --- checkpoints ---------------------------------------------------------------------------------
+    def _learner_file(self, role: str, checkpoint: int) -> Path:
+        kind = learner_kind(self.config, role)
+        return self.dir / "learners" / f"{role}-{checkpoint}{SUFFIX[kind]}"
+
+    def _dqn_state_file(self, checkpoint: int) -> Path:
+        return self.dir / "learners" / f"keeper-{checkpoint}.training_state.safetensors"
+
+    def checkpoint(self) -> None:
+        """The learners into new files, then state.json names them (the commit), then old files go."""
+        s = self.state
+        s.checkpoint += 1
+        for role, learner in self.learners.items():
+            path = self._learner_file(role, s.checkpoint)
+            learner.save(path, selfplay_checkpoint=s.checkpoint)
+            s.learner_files[role] = path.name
+            if hasattr(learner, "save_training_state"):
+                learner.save_training_state(self._dqn_state_file(s.checkpoint))
+        s.league = self.league.to_dict()
+        write_atomically(self.dir / "state.json", (json.dumps(asdict(s), indent=2) + "\n").encode())
+        for old in (self.dir / "learners").iterdir():
+            if not old.name.startswith((f"striker-{s.checkpoint}.", f"keeper-{s.checkpoint}.")):
+                old.unlink()
+
+    def start_or_resume(self) -> None:
+        path = self.dir / "state.json"
+        if not path.exists():
+            self._start()
+            return
+        try:
+            self.state = RunState(**json.loads(path.read_text()))
+            self.league = League.from_dict(self.state.league)
+        except (ValueError, KeyError, TypeError) as error:
+            raise RunDirError(f"{path}: damaged ({error}); delete the run directory to start afresh") from None
+        for role in ROLES:
+            kind = learner_kind(self.config, role)
+            learner = LEARNERS[kind].load(self.dir / "learners" / self.state.learner_files[role])
+            learner.learning = True
+            if hasattr(learner, "load_training_state"):
+                learner.load_training_state(self._dqn_state_file(self.state.checkpoint))
+            self.learners[role] = learner
+
+    def _start(self) -> None:
+        c = self.config
+        for role, names in (("striker", c.baseline_strikers), ("keeper", c.baseline_keepers)):
+            for name in names:
+                self.league.add(Member(name, role, "baseline", c.initial_rating))
+        for role in ROLES:
+            self.learners[role] = _new_learner(c, role)
+            self._add_member(role, phase=-1)
+        self.checkpoint()
+
+    def _add_member(self, role: str, phase: int) -> Member:
+        generation = sum(m.kind == "checkpoint" for m in self.league.of_role(role))
+        member_id = f"{role}-{generation}"
+        file = Path("league") / f"{member_id}{SUFFIX[learner_kind(self.config, role)]}"
+        self.learners[role].save(self.dir / file, selfplay_member=member_id, phase=phase)
+        return self.league.add(Member(member_id, role, "checkpoint", self._starting_rating(role), phase, str(file)))
+
+    def _starting_rating(self, role: str) -> float:
+        """A new checkpoint starts at its predecessor's rating (the first one at the initial rating)."""
+        newest = self.league.newest_checkpoint(role)
+        return newest.rating if newest is not None else self.config.initial_rating
+
+    # --- specs and jobs ------------------------------------------------------------------------------
+    def member_spec(self, member: Member) -> dict[str, Any]:
+        if member.kind == "baseline":
+            return {"baseline": member.id}
+        return learner_spec(learner_kind(self.config, member.role), self.dir / member.file)
+
+    def _learning_spec(self, role: str) -> dict[str, Any]:
+        learner = self.learners[role]
+        path = self.dir / "learners" / f"{role}-batch{SUFFIX[learner_kind(self.config, role)]}"
+        learner.save(path)
+        extra = {"episodes": learner.episodes} if hasattr(learner, "episodes") else {}
+        spec = learner_spec(learner_kind(self.config, role), path, learning=True, **extra)
+        path.unlink()
+        path.with_suffix(".json").unlink()
+        return spec
+
+    def opponents_for_batch(self, phase: int, batch: int) -> list[Member]:
+        """Who the learner meets in each duel of a batch (drawn from the batch's own Generator)."""
+        c = self.config
+        role = role_of_phase(c, phase)
+        pool = self.league.of_role(OTHER[role])
+        newest = self.league.newest_checkpoint(OTHER[role])
+        rng = np.random.default_rng([c.seed, phase, batch, 1])
+        chosen = []
+        for _ in range(c.batch_duels):
+            latest = newest is not None and rng.random() < c.latest_share
+            chosen.append(newest if latest else pool[int(rng.integers(len(pool)))])
+        return chosen
+
+    def _job(self, seed: int, striker: dict[str, Any], keeper: dict[str, Any]) -> DuelJob:
+        return DuelJob(self.env_json, self.config.max_cycles, seed, striker, keeper)
+
+    # --- the loop ------------------------------------------------------------------------------------
+    def train_batch(self, phase: int, batch: int, writer) -> list[dict[str, Any]]:
+        role = role_of_phase(self.config, phase)
+        learning = self._learning_spec(role)
+        opponents = self.opponents_for_batch(phase, batch)
+        specs = {m.id: self.member_spec(m) for m in {m.id: m for m in opponents}.values()}
+        jobs = []
+        for duel, opponent in enumerate(opponents):
+            pair = (learning, specs[opponent.id]) if role == "striker" else (specs[opponent.id], learning)
+            jobs.append(self._job(_duel_seed(self.config, phase, batch, duel), *pair))
+        results = self.backend.map(run_duel_job, jobs)
+        learner = self.learners[role]
+        rows = []
+        for duel, (opponent, result) in enumerate(zip(opponents, results, strict=True)):
+            learner.apply_recorded(result["updates"][role])
+            striker, keeper = (f"{role} (learning)", opponent.id) if role == "striker" else \
+                (opponent.id, f"{role} (learning)")
+            rows.append({"phase": phase, "batch": batch, "duel": duel, "learning": role, "striker": striker,
+                         "keeper": keeper, "seed": result["seed"], "outcome": result["outcome"],
+                         "learner_reward": result["rewards"][role]})
+        for row in rows:
+            writer.writerow(row)
+        return rows
+
+    def evaluate(self, member: Member) -> list[dict[str, Any]]:
+        """The new member against every member of the other role, the same seeds for each."""
+        c = self.config
+        spec = self.member_spec(member)
+        opponents = self.league.of_role(OTHER[member.role])
+        jobs, pairs = [], []
+        for opponent in opponents:
+            other = self.member_spec(opponent)
+            striker, keeper = (member, opponent) if member.role == "striker" else (opponent, member)
+            for i in range(c.eval_duels):
+                pair = (spec, other) if member.role == "striker" else (other, spec)
+                jobs.append(self._job(c.eval_seed + i, *pair))
+                pairs.append((striker.id, keeper.id))
+        results = self.backend.map(run_duel_job, jobs)
+        rows = []
+        for (striker_id, keeper_id), result in zip(pairs, results, strict=True):
+            self.league.record_game(striker_id, keeper_id, result["goal"])
+            rows.append({"phase": self.state.phase, "striker": striker_id, "keeper": keeper_id,
+                         "seed": result["seed"], "outcome": result["outcome"]})
+        return rows
+
+
+class _Logs:
+    """The three CSVs (cut back to the checkpoint's row counts on resume) and TensorBoard."""
+
+    def __init__(self, run_dir: Path, rows: dict[str, int], step: int) -> None:
+        from torch.utils.tensorboard import SummaryWriter
+
+        self.handles, self.writers = {}, {}
+        for name, fields in (("episodes", EPISODE_FIELDS), ("evaluations", EVALUATION_FIELDS),
+                             ("ratings", RATING_FIELDS)):
+            path = run_dir / f"{name}.csv"
+            kept = read_rows(path, rows[name])
+            handle = path.open("w", newline="")
+            writer = csv.DictWriter(handle, fieldnames=fields)
+            writer.writeheader()
+            writer.writerows(kept)
+            handle.flush()
+            self.handles[name], self.writers[name] = handle, writer
+        # purge_step: events a killed run wrote after its checkpoint are dropped when they are written again.
+        self.board = SummaryWriter(str(run_dir / "tensorboard"), purge_step=step)
+
+    def flush(self) -> None:
+        for handle in self.handles.values():
+            handle.flush()
+        self.board.flush()
+
+    def close(self) -> None:
+        for handle in self.handles.values():
+            handle.close()
+        self.board.close()
+
+
+def claim_run_dir(config: SelfPlayConfig, out: str | Path) -> Path:
+    """``out`` for this config: refused if it holds a run of another config (``phases`` may grow)."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / "config.yaml"
+    mine = config.model_dump(mode="json")
+    if path.exists():
+        try:
+            theirs = yaml.safe_load(path.read_text())
+        except yaml.YAMLError:
+            theirs = None
+        if not isinstance(theirs, dict) or {**theirs, "phases": 0} != {**mine, "phases": 0}:
+            raise RunDirError(f"{out} holds a self-play run with another config: pick a new --out directory "
+                              "or delete it")
+    write_atomically(path, yaml.safe_dump(mine, sort_keys=False).encode())
+    return out
+
+
+def run_selfplay(config: SelfPlayConfig, out: str | Path, backend: LocalBackend | RayBackend,
+                 progress: bool = True) -> SelfPlaySummary:
+    """Run (or resume) self-play in ``out`` on ``backend``."""
+    from tqdm import tqdm
+
+    _check_baselines(config)
+    run_dir = claim_run_dir(config, out)
+    run = SelfPlayRun(config, run_dir, backend)
+    run.start_or_resume()
+    s = run.state
+    batches = config.duels_per_phase // config.batch_duels
+    logs = _Logs(run_dir, s.rows, s.duels_done)
+    total = config.phases * config.duels_per_phase
+    bar = tqdm(total=total, initial=min(s.duels_done, total), desc="self-play", unit="duel",
+               disable=not progress, dynamic_ncols=True)
+    interrupted = False
+    try:
+        with stop_on_sigint() as stop:
+            while s.phase < config.phases and not stop.requested:
+                role = role_of_phase(config, s.phase)
+                while s.batch < batches and not stop.requested:
+                    rows = run.train_batch(s.phase, s.batch, logs.writers["episodes"])
+                    s.duels_done += len(rows)
+                    s.rows["episodes"] += len(rows)
+                    wins = sum(_learner_won(row) for row in rows) / len(rows)
+                    logs.board.add_scalar(f"train/{role}_win_rate", wins, s.duels_done)
+                    s.batch += 1
+                    logs.flush()
+                    run.checkpoint()
+                    bar.update(len(rows))
+                    bar.set_postfix(phase=s.phase, learning=role, win=f"{wins:.2f}")
+                if s.batch < batches:
+                    break
+                _finish_phase(run, role, logs)
+                logs.flush()
+                run.checkpoint()
+            interrupted = s.phase < config.phases
+            if interrupted:
+                bar.write(f"stopped in phase {s.phase} after {s.duels_done} training duels: checkpoint in "
+                          f"{run_dir}; run the same command again to resume", file=sys.stderr)
+    finally:
+        bar.close()
+        logs.close()
+        if isinstance(backend, LocalBackend) and backend.workers == 1:
+            close_envs()
+    figures: list[Path] = []
+    if not interrupted:
+        from robosoccer.train.selfplay_report import write_report
+
+        figures = write_report(run, progress)
+    return SelfPlaySummary(run_dir, s.phase, s.duels_done, run.league, interrupted, figures)
+
+
+def _learner_won(row: dict[str, Any]) -> bool:
+    goal = row["outcome"] == "goal"
+    return goal if row["learning"] == "striker" else not goal
+
+
+def _finish_phase(run: SelfPlayRun, role: str, logs: _Logs) -> None:
+    """The learner joins the league, plays its evaluation duels; the ratings move."""
+    s = run.state
+    member = run._add_member(role, s.phase)
+    rows = run.evaluate(member)
+    for row in rows:
+        logs.writers["evaluations"].writerow(row)
+    s.rows["evaluations"] += len(rows)
+    for m in run.league.members:
+        logs.writers["ratings"].writerow({"phase": s.phase, "member": m.id, "role": m.role,
+                                          "rating": round(m.rating, 3), "games": m.games})
+        logs.board.add_scalar(f"elo/{m.id}", m.rating, s.duels_done)
+    s.rows["ratings"] += len(run.league.members)
+    s.phase += 1
+    s.batch = 0
+

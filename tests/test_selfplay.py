@@ -1,0 +1,158 @@
+"""Self-play: the league and its Elo ratings, a small run end to end, the same league on any backend,
+and a killed or interrupted run resuming to the league it would have had."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from robosoccer.train.league import League, Member, expected_score
+
+REPO = Path(__file__).resolve().parents[1]
+SMALL = REPO / "configs" / "selfplay_small.yaml"
+LOGS = ("episodes.csv", "evaluations.csv", "ratings.csv")
+
+
+def test_elo_moves_ratings_by_surprise_and_keeps_their_sum():
+    league = League(k=16)
+    for member in (Member("s", "striker", "baseline", 1000.0), Member("k", "keeper", "baseline", 1200.0)):
+        league.add(member)
+    assert expected_score(1000, 1200) == pytest.approx(0.2402, abs=1e-4)
+    league.record_game("s", "k", goal=True)  # the underdog scores: a big step
+    assert league.get("s").rating == pytest.approx(1000 + 16 * (1 - 0.2402), abs=1e-2)
+    assert league.get("s").rating + league.get("k").rating == pytest.approx(2200)
+    step_up = league.get("s").rating - 1000
+    league.record_game("s", "k", goal=False)  # the favourite saves: a smaller step back
+    assert 1000 - 1e-9 < league.get("s").rating < 1000 + step_up
+    assert (league.get("s").games, league.get("s").wins, league.get("k").wins) == (2, 1, 1)
+    assert League.from_dict(league.to_dict()) == league
+    with pytest.raises(ValueError, match="striker against a keeper"):
+        league.record_game("k", "s", goal=True)
+    with pytest.raises(ValueError, match="already"):
+        league.add(Member("s", "striker", "baseline", 1000.0))
+
+
+def selfplay(out: Path, *extra: str, wait: bool = True):
+    command = [sys.executable, "-m", "robosoccer.cli", "selfplay", "--config", str(SMALL), "--out", str(out),
+               "--no-progress", *extra]
+    if not wait:
+        return subprocess.Popen(command, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    done = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return done
+
+
+def same_league(a: Path, b: Path) -> None:
+    for name in LOGS:
+        assert (a / name).read_text() == (b / name).read_text(), name
+    assert json.loads((a / "state.json").read_text())["league"] == json.loads((b / "state.json").read_text())["league"]
+
+
+def wait_for_checkpoint(out: Path, at_least: int, process: subprocess.Popen) -> None:
+    deadline = time.monotonic() + 300
+    while time.monotonic() < deadline:
+        assert process.poll() is None, process.communicate()[1][-2000:]
+        try:
+            if json.loads((out / "state.json").read_text())["checkpoint"] >= at_least:
+                return
+        except (FileNotFoundError, json.JSONDecodeError, KeyError):
+            pass
+        time.sleep(0.05)
+    raise AssertionError("no checkpoint in time")
+
+
+@pytest.mark.slow
+def test_a_small_run_grows_the_league_moves_ratings_and_logs_everything(tmp_path):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    out = tmp_path / "run"
+    done = selfplay(out, "--workers", "2")
+    assert "3 phases, 12 training duels" in done.stdout
+    state = json.loads((out / "state.json").read_text())
+    members = {m["id"]: m for m in state["league"]["members"]}
+    # two baselines, the two starting learners, then one checkpoint per phase (keeper, striker, keeper)
+    assert set(members) == {"striker_scripted", "keeper_rules", "striker-0", "keeper-0", "keeper-1", "striker-1",
+                            "keeper-2"}
+    assert len({round(m["rating"], 6) for m in members.values()}) > 1  # the ratings moved
+    assert all(m["games"] > 0 for m in members.values())
+    for member in members.values():
+        if member["kind"] == "checkpoint":
+            assert (out / member["file"]).exists() and (out / member["file"]).with_suffix(".json").exists()
+    evaluations = (out / "evaluations.csv").read_text().splitlines()
+    assert len(evaluations) == 1 + 2 * (2 + 3 + 3)  # eval_duels x the other role's members, per phase
+    for name in ("league.png", "ratings.png"):
+        assert (out / name).stat().st_size > 10_000
+    league_md = (out / "league.md").read_text()
+    assert "| 1 |" in league_md and "Final evaluation" in league_md and "keeper_rules" in league_md
+    board = EventAccumulator(str(out / "tensorboard"))
+    board.Reload()
+    tags = board.Tags()["scalars"]
+    assert "elo/keeper-2" in tags and "train/striker_win_rate" in tags
+    assert len(board.Scalars("elo/keeper_rules")) == 3  # one point per phase
+
+
+@pytest.mark.slow
+def test_the_same_seed_gives_the_same_league_in_process_on_two_workers_and_on_ray(tmp_path):
+    selfplay(tmp_path / "one")
+    selfplay(tmp_path / "two", "--workers", "2")
+    same_league(tmp_path / "one", tmp_path / "two")
+    selfplay(tmp_path / "ray", "--workers", "2", "--ray", "local")
+    same_league(tmp_path / "one", tmp_path / "ray")
+
+
+@pytest.mark.slow
+def test_killed_and_interrupted_runs_resume_to_the_league_they_would_have_had(tmp_path):
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    whole = tmp_path / "whole"
+    selfplay(whole, "--workers", "2")
+
+    killed = tmp_path / "killed"
+    process = selfplay(killed, "--workers", "2", wait=False)
+    wait_for_checkpoint(killed, 5, process)  # in phase 1
+    process.kill()  # SIGKILL
+    process.communicate(timeout=60)  # returns once the orphaned workers, holding its pipes, are gone too
+    kept = json.loads((killed / "state.json").read_text())
+    assert 0 < kept["phase"] < 3
+    selfplay(killed, "--workers", "2")
+    same_league(whole, killed)
+    steps = [e.step for e in _scalars(EventAccumulator, killed, "train/keeper_win_rate")]
+    assert steps == sorted(set(steps))  # TensorBoard holds each step once, the replayed ones included
+
+    stopped = tmp_path / "stopped"
+    process = selfplay(stopped, wait=False)
+    wait_for_checkpoint(stopped, 3, process)
+    process.send_signal(signal.SIGINT)
+    _, stderr = process.communicate(timeout=300)
+    assert process.returncode == 130, stderr[-2000:]
+    assert "run the same command again to resume" in stderr
+    assert not (stopped / "league.md").exists()
+    selfplay(stopped)
+    same_league(whole, stopped)
+
+
+def _scalars(accumulator, run: Path, tag: str):
+    board = accumulator(str(run / "tensorboard"))
+    board.Reload()
+    return board.Scalars(tag)
+
+
+def test_a_run_directory_of_another_config_is_refused(tmp_path):
+    from robosoccer.cli import main
+
+    (tmp_path / "config.yaml").write_text("seed: 5\n")
+    assert main(["selfplay", "--config", str(SMALL), "--out", str(tmp_path), "--no-progress"]) == 2
+
+
+def test_bad_baselines_and_ray_addresses_are_one_line_errors(tmp_path, capsys):
+    from robosoccer.cli import main
+
+    code = main(["selfplay", "--config", str(SMALL), "--out", str(tmp_path / "a"), "--no-progress",
+                 "--set", "baseline_keepers=[striker_scripted]"])
+    assert code == 2 and "not a skill-mode keeper policy" in capsys.readouterr().err
+    code = main(["selfplay", "--config", str(SMALL), "--out", str(tmp_path / "b"), "--set", "batch_duels=3"])
+    assert code == 2 and "must divide duels_per_phase" in capsys.readouterr().err
