@@ -156,3 +156,15 @@ def test_bad_baselines_and_ray_addresses_are_one_line_errors(tmp_path, capsys):
     assert code == 2 and "not a skill-mode keeper policy" in capsys.readouterr().err
     code = main(["selfplay", "--config", str(SMALL), "--out", str(tmp_path / "b"), "--set", "batch_duels=3"])
     assert code == 2 and "must divide duels_per_phase" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_a_torch_keeper_learns_in_self_play_with_the_same_league_on_one_and_two_workers(tmp_path):
+    dqn = ("--set", "keeper.learner=keeper_dqn", "--set", "keeper.dqn.learn_starts=5", "--set",
+           "keeper.dqn.batch_size=8", "--set", "phases=2")
+    selfplay(tmp_path / "one", *dqn)
+    selfplay(tmp_path / "two", "--workers", "2", *dqn)
+    same_league(tmp_path / "one", tmp_path / "two")
+    assert (tmp_path / "one" / "league" / "keeper-1.safetensors").exists()
+    assert (tmp_path / "one" / "league" / "keeper-1.safetensors").read_bytes() != \
+        (tmp_path / "one" / "league" / "keeper-0.safetensors").read_bytes()  # it learnt something
