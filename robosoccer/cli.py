@@ -14,6 +14,13 @@ import time
 from robosoccer.config import ConfigError, MatchConfig, ShootoutConfig, load_yaml, validate
 
 
+class OneLineErrorParser(argparse.ArgumentParser):
+    """Usage errors as one line (what is wrong, and where the help is), exit status 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def _positive_int(text: str) -> int:
     try:
         value = int(text)
@@ -54,7 +61,7 @@ def build_parser() -> argparse.ArgumentParser:
     from robosoccer.agents.registry import POLICIES, ROLE_DEFAULTS
     from robosoccer.sim.scene import KEEPER, STRIKER
 
-    parser = argparse.ArgumentParser(
+    parser = OneLineErrorParser(
         prog="robosoccer",
         description="Penalty duels between two simulated NAO humanoids in PyBullet: play matches and shootouts, "
                     "record and watch replays, train policies, reproduce the papers' experiments.",

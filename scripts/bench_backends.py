@@ -49,7 +49,7 @@ def main(argv: list[str] | None = None) -> int:
         rows.append((name, args.duels / seconds, seconds))
         print(f"{name}: {args.duels} duels in {seconds:.1f} s", flush=True)
     base = rows[0][1]
-    print(f"\n| backend | duels/s | vs 1 worker |\n|---|---:|---:|")
+    print("\n| backend | duels/s | vs 1 worker |\n|---|---:|---:|")
     for name, rate, _ in rows:
         print(f"| {name} | {rate:.2f} | {rate / base:.2f}x |")
     same = len({tuple(v) for v in outcomes.values()}) == 1

@@ -2,6 +2,7 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -10,6 +11,8 @@ from robosoccer.agents.registry import UnknownPolicyError, make_policy
 from robosoccer.agents.scripted import ScriptedStriker, StandingPolicy
 from robosoccer.cli import main
 from robosoccer.match import play_duel, play_duels
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 def test_scripted_striker_reaches_and_pushes_the_ball_towards_the_goal(make_env):
@@ -68,19 +71,58 @@ def test_play_refuses_policies_of_two_modes(capsys):
     assert "pick two policies of one mode" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        (["play", "--config", "/no/such/file.yaml"], "cannot read config /no/such/file.yaml"),
-        (["play", "--duels", "0"], "expected a positive integer, got 0"),
+def test_bad_input_exits_non_zero_with_one_line_and_no_traceback():
+    done = subprocess.run([sys.executable, "-m", "robosoccer.cli", "play", "--config", "/no/such/file.yaml"],
+                          capture_output=True, text=True)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert done.stderr.count("\n") == 1 and "cannot read config /no/such/file.yaml" in done.stderr
+
+
+def _bad_inputs(tmp: Path) -> list[tuple[list[str], str]]:
+    """Every kind of bad input the command line takes, with what its one line must say."""
+    (tmp / "broken.yaml").write_text("duels: [1, 2\n")
+    (tmp / "tagged.yaml").write_text("!!python/object/apply:os.system ['touch /tmp/pwned']\n")
+    (tmp / "policy.yaml").write_text("striker: nobody\n")
+    (tmp / "damaged.replay").write_bytes(b"PK\x03\x04 not a zip at all")
+    (tmp / "damaged.npz").write_bytes(b"not an npz")
+    (tmp / "damaged.json").write_text((REPO / "policies" / "kick_q.json").read_text())  # a good card
+    (tmp / "badcard.npz").write_bytes((REPO / "policies" / "kick_q.npz").read_bytes())
+    (tmp / "badcard.json").write_text("{")
+    (tmp / "other_run").mkdir(exist_ok=True)
+    (tmp / "other_run" / "config.yaml").write_text("seed: 5\n")
+    small = str(REPO / "configs" / "selfplay_small.yaml")
+    return [
+        (["play", "--config", str(tmp / "missing.yaml")], "cannot read config"),
+        (["play", "--config", str(tmp / "broken.yaml")], "not valid YAML"),
+        (["play", "--config", str(tmp / "tagged.yaml")], "not valid YAML"),
+        (["play", "--config", str(tmp / "policy.yaml")], "unknown policy 'nobody'"),
         (["play", "--keeper", "nobody"], "invalid choice: 'nobody'"),
-    ],
-)
-def test_bad_input_exits_non_zero_with_one_line(args, message):
-    done = subprocess.run([sys.executable, "-m", "robosoccer.cli", *args], capture_output=True, text=True)
-    assert done.returncode == 2
-    assert message in done.stderr
-    assert "Traceback" not in done.stderr
+        (["play", "--duels", "0"], "expected a positive integer, got 0"),
+        (["play", "--set", "duels"], "expected key.path=value"),
+        (["play", "--no-replay", "--set", "env.learned_kick=" + str(tmp / "damaged.npz"), "--kick", "learned"],
+         "damaged.npz: not a Q-table file"),
+        (["play", "--no-replay", "--set", "env.learned_kick=" + str(tmp / "badcard.npz"), "--kick", "learned"],
+         "badcard.json: not a readable policy card"),
+        (["train", "keeper", "--config", str(REPO / "configs" / "kick_q.yaml")], "Extra inputs are not permitted"),
+        (["train", "keeper"], "the following arguments are required: --config"),
+        (["selfplay", "--config", small, "--out", str(tmp / "other_run")], "another config"),
+        (["experiment", "rspso2020", "--config", str(tmp / "missing.yaml")], "cannot read config"),
+        (["replay", "info", str(tmp / "missing.replay")], "missing.replay"),
+        (["replay", "verify", str(tmp / "damaged.replay")], "damaged.replay"),
+        (["replay", "export", str(tmp / "damaged.replay"), "-o", str(tmp / "out.gif")], "damaged.replay"),
+        (["nonsense"], "invalid choice: 'nonsense'"),
+    ]
+
+
+def test_every_kind_of_bad_input_is_one_line_and_exit_2(tmp_path, capsys):
+    for args, message in _bad_inputs(tmp_path):
+        try:
+            code = main(args)
+        except SystemExit as stop:  # argparse's usage errors
+            code = stop.code
+        error = capsys.readouterr().err
+        assert code == 2, (args, error)
+        assert error.count("\n") == 1 and message in error and "Traceback" not in error, (args, error)
 
 
 def test_bad_config_names_the_key(tmp_path, capsys):

@@ -8,26 +8,9 @@ from pathlib import Path
 import numpy as np
 
 from robosoccer.replay.format import ReplayError, load_replay
+from robosoccer.replay.fuzz import corrupt
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "replays" / "example.replay"
-
-
-def _corrupt(data: bytes, rng: np.random.Generator) -> bytes:
-    damaged = bytearray(data)
-    kind = rng.integers(4)
-    if kind == 0:
-        for _ in range(rng.integers(1, 8)):
-            damaged[rng.integers(len(damaged))] ^= int(rng.integers(1, 256))
-    elif kind == 1:
-        damaged = damaged[: rng.integers(len(damaged))]
-    elif kind == 2:
-        start, length = int(rng.integers(len(damaged))), int(rng.integers(1, 200))
-        end = min(len(damaged), start + length)
-        damaged[start:end] = rng.integers(0, 256, end - start, dtype=np.uint8).tobytes()
-    else:
-        start = int(rng.integers(len(damaged)))
-        damaged[start:start] = rng.integers(0, 256, int(rng.integers(1, 100)), dtype=np.uint8).tobytes()
-    return bytes(damaged)
 
 
 def test_a_thousand_corruptions_end_in_clean_errors_fast(tmp_path):
@@ -36,7 +19,7 @@ def test_a_thousand_corruptions_end_in_clean_errors_fast(tmp_path):
     path = tmp_path / "fuzzed.replay"
     recovered = 0
     for _ in range(1000):
-        corrupted = _corrupt(data, rng)
+        corrupted = corrupt(data, rng)
         path.write_bytes(corrupted)
         started = time.perf_counter()
         try:
