@@ -24,8 +24,14 @@ import numpy as np
 import torch
 from safetensors.torch import load_file
 
-from robosoccer.agents.policy_files import PolicyFileError, read_card, write_atomically, write_card
-from robosoccer.config import ConfigError, DQNConfig, validate
+from robosoccer.agents.policy_files import (
+    PolicyFileError,
+    card_section,
+    read_policy_card,
+    write_atomically,
+    write_card,
+)
+from robosoccer.config import DQNConfig
 from robosoccer.learning import selection
 from robosoccer.learning.discretise import N_POSTURES, POSTURE_INDEX
 
@@ -252,13 +258,8 @@ class DQNKeeper:
     @classmethod
     def load(cls, path: str | Path) -> DQNKeeper:
         path = Path(path)
-        if not path.exists():
-            raise PolicyFileError(f"{path}: no such weights file; train one with `robosoccer train keeper`")
-        card = read_card(path, cls.name)
-        try:
-            settings = validate(DQNConfig, card.get("learner"), f"{path.with_suffix('.json')}: learner")
-        except ConfigError as error:
-            raise PolicyFileError(str(error)) from None
+        card = read_policy_card(path, cls.name, "weights file", "robosoccer train keeper")
+        settings = card_section(card, path, "learner", DQNConfig)
         if card.get("features") != list(FEATURES):
             raise PolicyFileError(f"{path}: trained on features {card.get('features')}, this keeper uses {FEATURES}")
         keeper = cls(settings)

@@ -22,8 +22,8 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import PolicyFileError, read_card, write_card
-from robosoccer.config import ConfigError, QLearnerConfig, validate
+from robosoccer.agents.policy_files import PolicyFileError, card_section, read_policy_card, save_table
+from robosoccer.config import QLearnerConfig
 from robosoccer.learning import selection
 from robosoccer.learning.discretise import FosselDiscretiser
 from robosoccer.learning.qtable import QTable, QTableError
@@ -117,21 +117,13 @@ class QKeeper:
 
     # --- files ---------------------------------------------------------------------------------------
     def save(self, path: str | Path, **card: Any) -> None:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self.table.save(path)
-        write_card(path, self.name, learner=self.settings.model_dump(mode="json"), **card)
+        save_table(self.table, path, self.name, self.settings, **card)
 
     @classmethod
     def load(cls, path: str | Path) -> QKeeper:
         path = Path(path)
-        if not path.exists():
-            raise PolicyFileError(f"{path}: no such Q-table; train one with `robosoccer train keeper`")
-        card = read_card(path, cls.name)
-        try:
-            settings = validate(QLearnerConfig, card.get("learner"), f"{path.with_suffix('.json')}: learner")
-        except ConfigError as error:
-            raise PolicyFileError(str(error)) from None
+        card = read_policy_card(path, cls.name, "Q-table", "robosoccer train keeper")
+        settings = card_section(card, path, "learner", QLearnerConfig)
         table = QTable.load(path, n_actions=N_KEEPER_ACTIONS)
         width = {len(s) for s in table.states()}
         if width not in (set(), {4}):

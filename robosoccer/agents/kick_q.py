@@ -22,8 +22,8 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import PolicyFileError, read_card, write_card
-from robosoccer.config import ConfigError, KickEnvConfig, KickLearnerConfig, validate
+from robosoccer.agents.policy_files import PolicyFileError, card_section, read_policy_card, save_table
+from robosoccer.config import KickEnvConfig, KickLearnerConfig
 from robosoccer.learning import selection
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS
 from robosoccer.learning.qtable import QTable, QTableError
@@ -118,24 +118,15 @@ class KickLearner:
 
     # --- files ---------------------------------------------------------------------------------------
     def save(self, path: str | Path, **card: Any) -> None:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self.table.save(path)
-        write_card(path, self.name, learner=self.settings.model_dump(mode="json"),
-                   env=self.env_settings.model_dump(mode="json"), states=len(self.table), **card)
+        save_table(self.table, path, self.name, self.settings, env=self.env_settings.model_dump(mode="json"),
+                   states=len(self.table), **card)
 
     @classmethod
     def load(cls, path: str | Path) -> KickLearner:
         path = Path(path)
-        if not path.exists():
-            raise PolicyFileError(f"{path}: no such Q-table; train one with `robosoccer train kick`")
-        card = read_card(path, cls.name)
-        card_file = path.with_suffix(".json")
-        try:
-            settings = validate(KickLearnerConfig, card.get("learner"), f"{card_file}: learner")
-            env_settings = validate(KickEnvConfig, card.get("env"), f"{card_file}: env")
-        except ConfigError as error:
-            raise PolicyFileError(str(error)) from None
+        card = read_policy_card(path, cls.name, "Q-table", "robosoccer train kick")
+        settings = card_section(card, path, "learner", KickLearnerConfig)
+        env_settings = card_section(card, path, "env", KickEnvConfig)
         try:
             table = QTable.load(path, n_actions=N_KICK_ACTIONS)
         except QTableError as error:

@@ -67,3 +67,29 @@ def read_card(weights_path: str | Path, policy: str) -> dict[str, Any]:
     if card.get("card_format") != CARD_FORMAT:
         raise PolicyFileError(f"{path}: card format {card.get('card_format')!r}, expected {CARD_FORMAT}")
     return card
+
+
+def save_table(table, path: str | Path, policy: str, settings, **card: Any) -> None:
+    """A Q-table policy: its table as .npz and its card with the learner's settings."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    table.save(path)
+    write_card(path, policy, learner=settings.model_dump(mode="json"), **card)
+
+
+def read_policy_card(weights_path: str | Path, policy: str, what: str, train_with: str) -> dict[str, Any]:
+    """The card of a policy whose weights must exist (``what`` they are, the command that makes them)."""
+    path = Path(weights_path)
+    if not path.exists():
+        raise PolicyFileError(f"{path}: no such {what}; train one with `{train_with}`")
+    return read_card(path, policy)
+
+
+def card_section(card: dict[str, Any], weights_path: str | Path, key: str, model):
+    """One section of a card, validated by its config model; a misfit is a PolicyFileError."""
+    from robosoccer.config import ConfigError, validate
+
+    try:
+        return validate(model, card.get(key), f"{card_path(weights_path)}: {key}")
+    except ConfigError as error:
+        raise PolicyFileError(str(error)) from None

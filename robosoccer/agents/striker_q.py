@@ -18,9 +18,9 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import PolicyFileError, read_card, write_card
+from robosoccer.agents.policy_files import PolicyFileError, card_section, read_policy_card, save_table
 from robosoccer.agents.rspso_striker import goal_frame
-from robosoccer.config import ConfigError, StrikerQConfig, validate
+from robosoccer.config import StrikerQConfig
 from robosoccer.learning import selection
 from robosoccer.learning.qtable import QTable
 from robosoccer.sim.field import GOAL_LINE_X_M
@@ -105,22 +105,13 @@ class QStriker:
 
     # --- files ---------------------------------------------------------------------------------------
     def save(self, path: str | Path, **card: Any) -> None:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self.table.save(path)
-        write_card(path, self.name, learner=self.settings.model_dump(mode="json"), **card)
+        save_table(self.table, path, self.name, self.settings, **card)
 
     @classmethod
     def load(cls, path: str | Path) -> QStriker:
         path = Path(path)
-        if not path.exists():
-            raise PolicyFileError(f"{path}: no such Q-table; train one with `robosoccer selfplay`")
-        card = read_card(path, cls.name)
-        try:
-            settings = validate(StrikerQConfig, card.get("learner"), f"{path.with_suffix('.json')}: learner")
-        except ConfigError as error:
-            raise PolicyFileError(str(error)) from None
-        striker = cls(settings)
+        card = read_policy_card(path, cls.name, "Q-table", "robosoccer selfplay")
+        striker = cls(card_section(card, path, "learner", StrikerQConfig))
         table = QTable.load(path, n_actions=len(striker.menu))
         for state in table.states():
             if len(state) != 3 or any(not 0 <= v < n for v, n in zip(state, striker.shape, strict=True)):
