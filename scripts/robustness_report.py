@@ -53,7 +53,7 @@ def bad_value(rng: np.random.Generator):
     if kind == 4:
         return [float(v) for v in rng.normal(size=int(rng.integers(0, 30)))]
     if kind == 5:
-        return [None, "kick", {}, (), b"\x00", 2**80, complex(1, 1)][int(rng.integers(7))]
+        return [None, "kick", {}, (), b"\x00", 2**80, complex(1, 1), [[], [0.0]]][int(rng.integers(8))]
     if kind == 6:
         return np.full(shape, "x")
     return int(rng.integers(-20, 20))

@@ -4,7 +4,7 @@ out-of-range Box action steps exactly like the clipped one."""
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -89,6 +89,7 @@ def test_joint_mode_refuses_or_steps_finitely(joint_env, actions):
 
 @SETTINGS
 @given(actions=action_dicts({STRIKER: np.array([0.0, 0.0, 1.0], np.float32), KEEPER: 0}))
+@example(actions={STRIKER: np.array([0.0, 0.0, 1.0], np.float32), KEEPER: [[], [0.0]]})  # found by it: a ragged list
 def test_skill_mode_refuses_or_steps_finitely(skill_env, actions):
     check_step(skill_env, actions)
 

@@ -152,7 +152,8 @@ def test_every_shipped_config_validates_with_its_model():
                 "kick_q": models.KickTrainConfig, "kick_policy": models.KickTrainConfig,
                 "fossel2010": models.Fossel2010Config, "fossel2010_small": models.Fossel2010Config,
                 "claes2009": models.Claes2009Config, "claes2009_small": models.Claes2009Config,
-                "rspso2020": models.Rspso2020Config, "rspso2020_small": models.Rspso2020Config}
+                "rspso2020": models.Rspso2020Config, "rspso2020_small": models.Rspso2020Config,
+                "selfplay": models.SelfPlayConfig, "selfplay_small": models.SelfPlayConfig}
     paths = sorted((Path(__file__).resolve().parents[1] / "configs").glob("*.yaml"))
     assert {p.stem for p in paths} == set(model_of)  # a new config file needs its model named here
     for path in paths:

@@ -280,7 +280,10 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
 
     def _discrete_index(self, agent: str, action: Any) -> int:
         n = self._action_spaces[agent].n
-        array = np.asarray(action)
+        try:
+            array = np.asarray(action)
+        except (TypeError, ValueError) as error:  # a ragged list, say
+            raise InvalidActionError(f"action for {agent!r} is not an integer: {error}") from None
         if array.shape != () or array.dtype.kind not in "iu":
             raise InvalidActionError(
                 f"action for {agent!r} is {action!r} (dtype {array.dtype}, shape {array.shape}), "
