@@ -137,3 +137,30 @@ def test_experiment_refuses_a_bad_worker_count(capsys):
     with pytest.raises(SystemExit):
         main(["experiment", "fossel2010", "--workers", "0"])
     assert "expected a positive integer" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_a_killed_run_loses_only_the_shots_since_its_checkpoint_and_resumes_to_the_same_result(tmp_path):
+    config = tmp_path / "k.yaml"
+    config.write_text("agent: keeper_q\nepisodes: 9\ncheckpoint_every: 3\n")
+    whole = tmp_path / "whole"
+    assert main(["train", "keeper", "--config", str(config), "--out", str(whole), "--no-progress"]) == 0
+    run = tmp_path / "run"
+    command = [sys.executable, "-m", "robosoccer.cli", "train", "keeper", "--config", str(config), "--out", str(run),
+               "--no-progress"]
+    process = subprocess.Popen(command, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and process.poll() is None:
+        try:
+            if json.loads((run / "progress.json").read_text())["episodes_done"] >= 3:
+                break
+        except (FileNotFoundError, ValueError, KeyError):
+            pass
+        time.sleep(0.05)
+    process.kill()  # SIGKILL: no chance to checkpoint
+    process.wait(timeout=60)
+    kept = json.loads((run / "progress.json").read_text())["episodes_done"]
+    assert kept in (3, 6)  # the last checkpoint; the shots after it are lost and played again
+    assert main(["train", "keeper", "--config", str(config), "--out", str(run), "--no-progress"]) == 0
+    assert (run / "episodes.csv").read_text() == (whole / "episodes.csv").read_text()
+    assert (run / "keeper_q.npz").read_bytes() == (whole / "keeper_q.npz").read_bytes()
