@@ -59,10 +59,19 @@ def _rspso_striker(env: PenaltyEnv, agent: str) -> Policy:
     return RSPSOStriker(KickModel.load(POLICY_DIR / "kick_model.json"))
 
 
+def _striker_q(env: PenaltyEnv, agent: str) -> Policy:
+    from robosoccer.agents.policy_files import POLICY_DIR
+    from robosoccer.agents.striker_q import QStriker
+
+    return QStriker.load(POLICY_DIR / "striker_q.npz")
+
+
 POLICIES: dict[str, PolicyEntry] = {
     "striker_scripted": PolicyEntry(_skill_striker, "skill", (STRIKER,), "aims at a random spot, full-power kick"),
     "rspso_striker": PolicyEntry(_rspso_striker, "skill", (STRIKER,),
                                  "aims with RSPSO at the point the keeper reaches last (policies/kick_model.json)"),
+    "striker_q": PolicyEntry(_striker_q, "skill", (STRIKER,),
+                             "the self-play striker: a learned menu of aims and powers, policies/striker_q.npz"),
     "keeper_still": PolicyEntry(_skill_keeper, "skill", (KEEPER,), "waits, dives to the ball's side, gets up"),
     "keeper_rules": PolicyEntry(_keeper_rules, "skill", (KEEPER,), "Fossel 2010's hard-coded five-step keeper"),
     "keeper_q": PolicyEntry(_keeper_q, "skill", (KEEPER,), "Fossel 2010's Q-learning keeper, policies/keeper_q.npz"),
