@@ -14,7 +14,7 @@ play: $(STAMP)
 	$(VENV)/bin/robosoccer play
 
 test: $(STAMP) browser
-	$(PY) -m pytest -n 2 -q
+	$(PY) -m pytest -n 2 --dist loadgroup -q
 
 # The HTML replay page is tested in headless Chromium: Debian's package, installed once when missing.
 browser:

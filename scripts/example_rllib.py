@@ -43,7 +43,9 @@ def main(argv: list[str] | None = None) -> int:
     from ray.rllib.core.rl_module.rl_module import RLModuleSpec
     from ray.tune.registry import register_env
 
-    ray.init(num_cpus=args.cpus, include_dashboard=False, log_to_driver=False, configure_logging=False)
+    # address "local": always a new instance, never one another process started on this machine
+    ray.init(address="local", num_cpus=args.cpus, include_dashboard=False, log_to_driver=False,
+             configure_logging=False)
     try:
         register_env("robosoccer_penalty", make_env)
         config = (

@@ -71,9 +71,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         bar.write("interrupted: reporting what was played")
     finally:
+        end_mb = rss_mb()  # before the env is closed: its world is part of what is measured
         bar.close()
         env.close()
-    end_mb = rss_mb()
     figures = {"duels": played, "errors": len(errors), "first_errors": errors[:10], "outcomes": dict(outcomes),
                "rss_start_mb": round(start_mb or end_mb, 1), "rss_end_mb": round(end_mb, 1),
                "rss_growth_mb": round(end_mb - (start_mb or end_mb), 1),

@@ -96,6 +96,7 @@ def test_a_small_run_grows_the_league_moves_ratings_and_logs_everything(tmp_path
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("ray")  # one local Ray at a time on a 2-core machine
 def test_the_same_seed_gives_the_same_league_in_process_on_two_workers_and_on_ray(tmp_path):
     selfplay(tmp_path / "one")
     selfplay(tmp_path / "two", "--workers", "2")

@@ -18,5 +18,5 @@ def test_a_short_soak_plays_its_duels_without_errors_and_reports_memory(tmp_path
     assert done.returncode == 0, done.stderr[-2000:]
     figures = json.loads(figures_path.read_text())
     assert figures["duels"] == 4 and figures["errors"] == 0 and sum(figures["outcomes"].values()) == 4
-    assert figures["rss_start_mb"] > 50 and figures["rss_growth_mb"] < 20  # it may shrink: the first duel's peak
+    assert figures["rss_start_mb"] > 50 and abs(figures["rss_growth_mb"]) < 20
     assert "errors: 0" in done.stdout and "resident memory" in done.stdout

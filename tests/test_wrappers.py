@@ -96,6 +96,7 @@ def test_the_sb3_example_trains_the_keeper_with_ppo_in_both_modes(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.xdist_group("ray")  # one local Ray at a time on a 2-core machine
 def test_the_rllib_example_samples_the_parallel_env_on_a_local_ray():
     out = run_script("scripts/example_rllib.py", "--iterations", "1", "--batch", "200", "--max-cycles", "60")
     assert "iteration 1: 200 env steps sampled" in out

@@ -77,7 +77,8 @@ class RayBackend:
         self.address = address
         try:
             if address == "local":
-                ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False,
+                # address "local": always a new instance, never one another process started here
+                ray.init(address="local", num_cpus=workers, include_dashboard=False, log_to_driver=False,
                          configure_logging=False)
             else:
                 ray.init(address=address, log_to_driver=False, configure_logging=False)
