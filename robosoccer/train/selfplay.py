@@ -189,14 +189,11 @@ class SelfPlayRun:
         return learner_spec(learner_kind(self.config, member.role), self.dir / member.file)
 
     def _learning_spec(self, role: str) -> dict[str, Any]:
+        """The learner as of the last checkpoint (every batch starts right after one), exploring."""
         learner = self.learners[role]
-        path = self.dir / "learners" / f"{role}-batch{SUFFIX[learner_kind(self.config, role)]}"
-        learner.save(path)
         extra = {"episodes": learner.episodes} if hasattr(learner, "episodes") else {}
-        spec = learner_spec(learner_kind(self.config, role), path, learning=True, **extra)
-        path.unlink()
-        path.with_suffix(".json").unlink()
-        return spec
+        path = self.dir / "learners" / self.state.learner_files[role]
+        return learner_spec(learner_kind(self.config, role), path, learning=True, **extra)
 
     def opponents_for_batch(self, phase: int, batch: int) -> list[Member]:
         """Who the learner meets in each duel of a batch (drawn from the batch's own Generator)."""
