@@ -2,8 +2,9 @@
 
     python scripts/soak.py --duels 10000
     python scripts/soak.py --minutes 30 --striker rspso_striker --keeper keeper_q
+    python scripts/soak.py --duels 5000 --first-seed 5000   # a second process, other duels
 
-One env, one pair of policies, seeds 0, 1, 2, ... Every duel that raises is counted as an error (its
+One env, one pair of policies, seeds first-seed, first-seed + 1, ... Every duel that raises is counted as an error (its
 type and message kept, the env reset and the soak going on). Resident memory is read after the first
 duel (the env and policies built, caches warm) and at the end. Prints duels played, their outcomes,
 errors, memory at the start and the end and its growth; ``--json`` writes the figures. Exits 1 when
@@ -27,11 +28,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--striker", default="striker_scripted", help="a skill-mode striker policy")
     parser.add_argument("--keeper", default="keeper_rules", help="a skill-mode keeper policy")
     parser.add_argument("--max-cycles", type=int, default=600, help="control steps per duel before a timeout")
+    parser.add_argument("--first-seed", type=int, default=0, help="seed of the first duel (default 0)")
     parser.add_argument("--max-growth-mb", type=float, default=20.0)
     parser.add_argument("--json", help="write the figures to this file")
     args = parser.parse_args(argv)
     if (args.duels is not None and args.duels < 2) or (args.minutes is not None and args.minutes <= 0):
         parser.error("--duels must be at least 2 and --minutes positive")
+    if args.first_seed < 0:
+        parser.error("--first-seed must not be negative")
     duels = args.duels if args.duels is not None else (None if args.minutes else 200)
     deadline = time.monotonic() + 60 * args.minutes if args.minutes else None
 
@@ -59,9 +63,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         while (duels is None or played < duels) and (deadline is None or time.monotonic() < deadline):
             try:
-                outcomes[play_duel(env, striker, keeper, seed=played).outcome] += 1
+                outcomes[play_duel(env, striker, keeper, seed=args.first_seed + played).outcome] += 1
             except Exception as error:  # the soak counts every failure and goes on
-                errors.append(f"duel {played}: {type(error).__name__}: {error}")
+                errors.append(f"duel {played} (seed {args.first_seed + played}): {type(error).__name__}: {error}")
             played += 1
             if played == 1:
                 start_mb = rss_mb()
@@ -77,7 +81,8 @@ def main(argv: list[str] | None = None) -> int:
     figures = {"duels": played, "errors": len(errors), "first_errors": errors[:10], "outcomes": dict(outcomes),
                "rss_start_mb": round(start_mb or end_mb, 1), "rss_end_mb": round(end_mb, 1),
                "rss_growth_mb": round(end_mb - (start_mb or end_mb), 1),
-               "wall_s": round(time.perf_counter() - started, 1), "striker": args.striker, "keeper": args.keeper,
+               "wall_s": round(time.perf_counter() - started, 1), "first_seed": args.first_seed,
+               "striker": args.striker, "keeper": args.keeper,
                "max_cycles": args.max_cycles}
     print(f"{played} duels ({args.striker} against {args.keeper}) in {figures['wall_s']:.0f} s: "
           + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
