@@ -170,10 +170,11 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         if self.action_mode == "skill":
             self.keeper_skills.reset(STAND_POSE_ARRAY)
             self.set_piece.reset(STAND_POSE_ARRAY)
-        self._accelerometer = {a: self.scene.robots[a].imu_acceleration(self.control_dt_s) for a in AGENTS}
+        sensed = penalty_obs.sense(self.scene)
+        self._accelerometer = {a: self._imu(a, sensed) for a in AGENTS}
         self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
-        observations = {a: self._observe(a) for a in self.agents}
-        infos = {a: self._info(a, 0.0) for a in self.agents}
+        observations = {a: self._observe(a, sensed) for a in self.agents}
+        infos = {a: self._info(a, 0.0, sensed) for a in self.agents}
         for observer in self.observers:
             observer.on_reset(self, seed, options)
         return observations, infos
@@ -192,14 +193,15 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             self.scene.robots[agent].set_targets(target)
         outcome = self._simulate_control_step()
         self.cycles += 1
-        self.abort_reason = self._physics_fault()
+        sensed = penalty_obs.sense(self.scene)  # the world read once; all below use it
+        self.abort_reason = self._physics_fault(sensed)
         if self.abort_reason is not None:
             outcome = ABORTED
         else:
             if self.cycles % self.sample_every == 0:
                 self.perception.sample(self.scene.time_s, self.rng)
             for agent in AGENTS:
-                self._accelerometer[agent] = self.scene.robots[agent].imu_acceleration(self.control_dt_s)
+                self._accelerometer[agent] = self._imu(agent, sensed)
         timed_out = outcome is None and self.cycles >= self.max_cycles
         if timed_out:
             outcome = TIMEOUT
@@ -207,25 +209,24 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.outcome = outcome
         done = outcome is not None
         rewards = self._rewards(outcome)
-        observations = {a: self._observe(a) for a in self.agents}
+        observations = {a: self._observe(a, sensed) for a in self.agents}
         if outcome == ABORTED:  # what the bodies hold is not physics any more; keep the spaces' promise
             observations = {a: np.nan_to_num(o, nan=0.0) for a, o in observations.items()}
         terminations = {a: done and not cut_short for a in self.agents}
         truncations = {a: cut_short for a in self.agents}
-        infos = {a: self._info(a, rewards[a]) for a in self.agents}
+        infos = {a: self._info(a, rewards[a], sensed) for a in self.agents}
         if done:
             self.agents = []
         for observer in self.observers:
             observer.on_step(self, actions)
         return observations, rewards, terminations, truncations, infos
 
-    def _physics_fault(self) -> str | None:
+    def _physics_fault(self, sensed: penalty_obs.Sensed) -> str | None:
         """Why the world can no longer be trusted (non-finite or exploded poses), or None."""
-        client = self.scene.client
-        ball, speed = self.scene.ball.position_tuple(), self.scene.ball.velocity_tuple()
-        values = [*ball, *speed]
+        speed = sensed.ball_velocity.tolist()
+        values = [*sensed.ball_position.tolist(), *speed]
         for agent in AGENTS:
-            values += client.getBasePositionAndOrientation(self.scene.robots[agent].body_id)[0]
+            values += sensed.torso[agent].com_position
         if not all(math.isfinite(v) for v in values):
             return "a body's pose or the ball's velocity became non-finite"
         if max(abs(v) for v in values[:3] + values[6:]) > FAULT_DISTANCE_M:
@@ -314,20 +315,24 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
     def _time_left(self) -> float:
         return max(0.0, 1.0 - self.cycles / self.max_cycles)
 
-    def _observe(self, agent: str) -> np.ndarray:
+    def _imu(self, agent: str, sensed: penalty_obs.Sensed) -> np.ndarray:
+        return self.scene.robots[agent].imu_acceleration(self.control_dt_s, sensed.torso[agent])
+
+    def _observe(self, agent: str, sensed: penalty_obs.Sensed) -> np.ndarray:
         observation = penalty_obs.observe(
-            self.scene, agent, OPPONENT[agent], self._accelerometer[agent], self._time_left()
+            self.scene, sensed, agent, OPPONENT[agent], self._accelerometer[agent], self._time_left()
         )
         if agent == KEEPER and self.config.perception.mode != "truth":
-            penalty_obs.put_perceived_ball(self.scene, observation, self.perception.estimate(self.scene.time_s))
+            penalty_obs.put_perceived_ball(self.scene, sensed, observation,
+                                           self.perception.estimate(self.scene.time_s))
         return observation
 
-    def _info(self, agent: str, reward: float) -> dict[str, Any]:
+    def _info(self, agent: str, reward: float, sensed: penalty_obs.Sensed) -> dict[str, Any]:
         robot = self.scene.robots[agent]
         info: dict[str, Any] = {
             "outcome": self.outcome,
             "reward_terms": self._reward_terms[agent],
-            "fallen": robot.is_fallen(),
+            "fallen": robot.is_fallen(state=sensed.torso[agent]),
             "time_s": self.scene.time_s,
         }
         if self.action_mode == "skill":

@@ -15,7 +15,7 @@ import numpy as np
 from gymnasium import spaces
 
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
-from robosoccer.sim.nao import ACTUATED_JOINTS, JOINTS, Nao
+from robosoccer.sim.nao import ACTUATED_JOINTS, JOINTS, Nao, TorsoState
 from robosoccer.sim.scene import PenaltyScene
 
 _SPEC = {j.name: j for j in JOINTS}
@@ -130,23 +130,38 @@ def _wrap(angle_rad: float) -> float:
     return (angle_rad + math.pi) % (2 * math.pi) - math.pi
 
 
+@dataclass(frozen=True, slots=True)
+class Sensed:
+    """What one control step's sensing reads of the world, once: the ball and each robot's torso. The
+    observations, the accelerometers, the infos and the fault check all use it, so none reads again."""
+
+    ball_position: np.ndarray
+    ball_velocity: np.ndarray
+    torso: dict[str, TorsoState]
+
+
+def sense(scene: PenaltyScene) -> Sensed:
+    return Sensed(scene.ball.position(), scene.ball.velocity(),
+                  {name: robot.torso_state() for name, robot in scene.robots.items()})
+
+
 def observe(
-    scene: PenaltyScene, agent: str, opponent: str, accelerometer: np.ndarray, time_left: float
+    scene: PenaltyScene, sensed: Sensed, agent: str, opponent: str, accelerometer: np.ndarray, time_left: float
 ) -> np.ndarray:
     """The observation of ``agent`` as a float32 vector laid out as OBSERVATION_FIELDS."""
     client = scene.client
     robot: Nao = scene.robots[agent]
     joint_position, joint_velocity = robot.read_joints()
-    torso, quaternion = robot.torso_frame()
+    own, opp = sensed.torso[agent], sensed.torso[opponent]
+    torso, quaternion = own.position, own.quaternion
     rpy = client.getEulerFromQuaternion(quaternion)
     yaw = rpy[2]
-    ball_pos = scene.ball.position()
-    ball_vel = scene.ball.velocity()
-    opp_torso, opp_quaternion = scene.robots[opponent].torso_frame()
-    opp_yaw = client.getEulerFromQuaternion(opp_quaternion)[2]
+    ball_pos, ball_vel = sensed.ball_position, sensed.ball_velocity
+    opp_torso = opp.position
+    opp_yaw = client.getEulerFromQuaternion(opp.quaternion)[2]
     left, right = robot.foot_contacts()
-    gyro_world = robot.torso_angular_velocity()
-    world_to_torso = np.asarray(client.getMatrixFromQuaternion(quaternion)).reshape(3, 3).T
+    gyro_world = np.array(own.angular_velocity)
+    world_to_torso = np.asarray(own.rotation).reshape(3, 3).T
     values = [
         *joint_position.tolist(),
         *joint_velocity.tolist(),
@@ -182,13 +197,13 @@ def global_state(scene: PenaltyScene, time_left: float) -> np.ndarray:
     return np.clip(state, _STATE_LOW, _STATE_HIGH)
 
 
-def put_perceived_ball(scene: PenaltyScene, observation: np.ndarray, estimate) -> None:
+def put_perceived_ball(scene: PenaltyScene, sensed: Sensed, observation: np.ndarray, estimate) -> None:
     """Overwrite the ball fields of a keeper's observation with what its perception believes
     (``robosoccer.perception.keeper_view.BallEstimate``): the last sighting and the two-sample velocity,
     in the keeper's heading frame, the ball on the ground."""
-    robot = scene.robots["keeper_0"]
-    torso, quaternion = robot.torso_frame()
-    yaw = scene.client.getEulerFromQuaternion(quaternion)[2]
+    keeper = sensed.torso["keeper_0"]
+    torso = keeper.position
+    yaw = scene.client.getEulerFromQuaternion(keeper.quaternion)[2]
     position = np.asarray(estimate.position_xy) - np.asarray(torso[:2])
     place = OBSERVATION_SLICES["ball_position"]
     observation[place] = (*_to_heading_frame(position, yaw), BALL_RADIUS_M)

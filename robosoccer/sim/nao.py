@@ -166,6 +166,19 @@ def _validated_pose(pose: np.ndarray | None, what: str) -> np.ndarray:
     return q
 
 
+@dataclass(frozen=True, slots=True)
+class TorsoState:
+    """The torso at one instant, from one pose read and one velocity read (``Nao.torso_state``): what the
+    env's sensors need after a control step, so each robot is read twice per step instead of ~15 times."""
+
+    com_position: tuple[float, float, float]  # the base link's centre of mass, as PyBullet holds it (m)
+    position: np.ndarray  # the torso frame's origin, world (m)
+    quaternion: tuple[float, float, float, float]  # the torso frame's orientation (x, y, z, w)
+    rotation: tuple[float, ...]  # that orientation as a row-major 3x3 matrix (torso axes to world)
+    linear_velocity: np.ndarray  # of the torso frame's origin, world (m/s)
+    angular_velocity: tuple[float, float, float]  # world axes (rad/s)
+
+
 class Nao:
     """One NAO body in a client. Load once, then reset() as often as needed (no reloading).
 
@@ -391,6 +404,22 @@ class Nao:
         pos, orn = self.client.multiplyTransforms(com_pos, com_orn, *self._com_to_torso)
         return np.array(pos), tuple(orn)
 
+    def torso_state(self) -> TorsoState:
+        """Pose, rotation and velocities of the torso frame now, from one pose and one velocity read."""
+        com_pos, com_orn = self.client.getBasePositionAndOrientation(self.body_id)
+        v_com, omega = self.client.getBaseVelocity(self.body_id)
+        pos, orn = self.client.multiplyTransforms(com_pos, com_orn, *self._com_to_torso)
+        orn = tuple(orn)
+        return TorsoState(com_pos, np.array(pos), orn, self.client.getMatrixFromQuaternion(orn),
+                          self._torso_origin_velocity(v_com, omega, com_orn), omega)
+
+    def _torso_origin_velocity(self, v_com, omega, com_orn) -> np.ndarray:
+        rot = np.array(self.client.getMatrixFromQuaternion(com_orn)).reshape(3, 3)
+        lever = rot @ (-self._torso_com_offset)  # torso origin relative to the torso's CoM (offset orn is identity)
+        (w0, w1, w2), (l0, l1, l2) = omega, lever.tolist()
+        # omega x lever, written out: np.cross costs more than the rest of this method for 3-vectors
+        return np.array(v_com) + np.array([w1 * l2 - w2 * l1, w2 * l0 - w0 * l2, w0 * l1 - w1 * l0])
+
     def torso_frame(self) -> tuple[np.ndarray, tuple[float, ...]]:
         """World position (m) and orientation quaternion (x, y, z, w) of the torso frame, in one read."""
         return self._torso_frame()
@@ -410,29 +439,27 @@ class Nao:
     def torso_linear_velocity(self) -> np.ndarray:
         """World velocity (m/s) of the torso frame's origin."""
         v_com, omega = self.client.getBaseVelocity(self.body_id)
-        com_pos, com_orn = self.client.getBasePositionAndOrientation(self.body_id)
-        rot = np.array(self.client.getMatrixFromQuaternion(com_orn)).reshape(3, 3)
-        lever = rot @ (-self._torso_com_offset)  # torso origin relative to the torso's CoM (offset orn is identity)
-        (w0, w1, w2), (l0, l1, l2) = omega, lever.tolist()
-        # omega x lever, written out: np.cross costs more than the rest of this method for 3-vectors
-        return np.array(v_com) + np.array([w1 * l2 - w2 * l1, w2 * l0 - w0 * l2, w0 * l1 - w1 * l0])
+        com_orn = self.client.getBasePositionAndOrientation(self.body_id)[1]
+        return self._torso_origin_velocity(v_com, omega, com_orn)
 
     def torso_angular_velocity(self) -> np.ndarray:
         """Angular velocity (rad/s) of the torso, in world axes."""
         return np.array(self.client.getBaseVelocity(self.body_id)[1])
 
-    def imu_acceleration(self, dt: float) -> np.ndarray:
+    def imu_acceleration(self, dt: float, state: TorsoState | None = None) -> np.ndarray:
         """Accelerometer reading (m/s^2) in torso axes: proper acceleration, i.e. a - g (reads +9.81 up at rest).
 
         a is the finite difference of the torso velocity since the previous call, dt seconds ago (the
         caller's control period). The first call after a reset has no previous velocity and takes a = 0.
+        ``state``: a ``torso_state()`` of this instant, when the caller has one (else it is read).
         """
         if not dt > 0.0:
             raise ValueError(f"dt must be > 0 s, got {dt}")
-        velocity = self.torso_linear_velocity()
+        state = state or self.torso_state()
+        velocity = state.linear_velocity
         accel = np.zeros(3) if self._prev_velocity is None else (velocity - self._prev_velocity) / dt
         self._prev_velocity = velocity
-        rot = np.array(self.client.getMatrixFromQuaternion(self._torso_frame()[1])).reshape(3, 3)
+        rot = np.array(state.rotation).reshape(3, 3)
         return rot.T @ (accel - GRAVITY_WORLD_MPS2)
 
     def _ground_contacts(self) -> tuple[Any, ...]:
@@ -508,11 +535,12 @@ class Nao:
             return None
         return moment / total
 
-    def torso_tilt_rad(self) -> float:
-        """Angle (rad) between the torso's up axis and the world's z axis."""
-        up_z = self.client.getMatrixFromQuaternion(self._torso_frame()[1])[8]  # row 2, column 2
+    def torso_tilt_rad(self, state: TorsoState | None = None) -> float:
+        """Angle (rad) between the torso's up axis and the world's z axis (of ``state`` when given)."""
+        rotation = state.rotation if state else self.client.getMatrixFromQuaternion(self._torso_frame()[1])
+        up_z = rotation[8]  # row 2, column 2
         return math.acos(max(-1.0, min(1.0, up_z)))
 
-    def is_fallen(self, threshold_rad: float = 1.0) -> bool:
+    def is_fallen(self, threshold_rad: float = 1.0, state: TorsoState | None = None) -> bool:
         """True when the torso is tilted more than threshold_rad from upright."""
-        return self.torso_tilt_rad() > threshold_rad
+        return self.torso_tilt_rad(state) > threshold_rad
