@@ -268,13 +268,13 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             raise InvalidActionError(f"action for {agent!r} has dtype {array.dtype}, expected a float dtype (float32)")
         if array.shape != space.shape:
             raise InvalidActionError(f"action for {agent!r} has shape {array.shape}, expected {space.shape}")
-        if not np.all(np.isfinite(array)):
+        if not np.isfinite(array).all():
             bad = np.flatnonzero(~np.isfinite(array)).tolist()
             raise InvalidActionError(
                 f"action for {agent!r} has non-finite values at indices {bad}, expected finite values in "
                 f"[{space.low.min():g}, {space.high.max():g}]"
             )
-        return np.clip(array.astype(np.float64), space.low, space.high)
+        return np.minimum(np.maximum(array.astype(np.float64), space.low), space.high)  # np.clip: finite here
 
     def _joint_targets(self, agent: str, action: Any) -> np.ndarray:
         return action_to_pose(self._float_array(agent, action))

@@ -29,8 +29,7 @@ MAX_SPEED_MPS = 30.0
 MAX_ANGULAR_SPEED_RADPS = 60.0
 MAX_ACCELERATION_MPS2 = 300.0
 
-POST_POS_Y_XY = np.array([GOAL_LINE_X_M, GOAL_INNER_WIDTH_M / 2])
-POST_NEG_Y_XY = np.array([GOAL_LINE_X_M, -GOAL_INNER_WIDTH_M / 2])
+_POST_X, _POST_Y = float(GOAL_LINE_X_M), float(GOAL_INNER_WIDTH_M / 2)  # the posts at (_POST_X, +-_POST_Y)
 
 
 @dataclass(frozen=True)
@@ -126,6 +125,11 @@ def _to_heading_frame(vector_xy: np.ndarray, yaw_rad: float) -> np.ndarray:
     return np.array([c * vector_xy[0] + s * vector_xy[1], -s * vector_xy[0] + c * vector_xy[1]])
 
 
+def _heading_xy(x: float, y: float, c: float, s: float) -> tuple[float, float]:
+    """(x, y) in the heading frame whose yaw has cosine c and sine s: ``_to_heading_frame`` on floats."""
+    return c * x + s * y, -s * x + c * y
+
+
 def _wrap(angle_rad: float) -> float:
     return (angle_rad + math.pi) % (2 * math.pi) - math.pi
 
@@ -153,11 +157,14 @@ def observe(
     robot: Nao = scene.robots[agent]
     joint_position, joint_velocity = robot.read_joints()
     own, opp = sensed.torso[agent], sensed.torso[opponent]
-    torso, quaternion = own.position, own.quaternion
+    quaternion = own.quaternion
     rpy = client.getEulerFromQuaternion(quaternion)
     yaw = rpy[2]
-    ball_pos, ball_vel = sensed.ball_position, sensed.ball_velocity
-    opp_torso = opp.position
+    c, s = math.cos(yaw), math.sin(yaw)
+    tx, ty, tz = own.position.tolist()
+    bx, by, bz = sensed.ball_position.tolist()
+    vx, vy, vz = sensed.ball_velocity.tolist()
+    ox, oy, _ = opp.position.tolist()
     opp_yaw = client.getEulerFromQuaternion(opp.quaternion)[2]
     left, right = robot.foot_contacts()
     gyro_world = np.array(own.angular_velocity)
@@ -165,16 +172,16 @@ def observe(
     values = [
         *joint_position.tolist(),
         *joint_velocity.tolist(),
-        torso[2],
+        tz,
         *rpy,
         *(world_to_torso @ gyro_world).tolist(),
         *np.asarray(accelerometer).tolist(),
         float(left), float(right),
-        *_to_heading_frame(ball_pos[:2] - torso[:2], yaw).tolist(), ball_pos[2],
-        *_to_heading_frame(ball_vel[:2], yaw).tolist(), ball_vel[2],
-        *_to_heading_frame(POST_POS_Y_XY - torso[:2], yaw).tolist(),
-        *_to_heading_frame(POST_NEG_Y_XY - torso[:2], yaw).tolist(),
-        *_to_heading_frame(opp_torso[:2] - torso[:2], yaw).tolist(), _wrap(opp_yaw - yaw),
+        *_heading_xy(bx - tx, by - ty, c, s), bz,
+        *_heading_xy(vx, vy, c, s), vz,
+        *_heading_xy(_POST_X - tx, _POST_Y - ty, c, s),
+        *_heading_xy(_POST_X - tx, -_POST_Y - ty, c, s),
+        *_heading_xy(ox - tx, oy - ty, c, s), _wrap(opp_yaw - yaw),
         time_left,
     ]
     # One conversion of the float64 values to float32 (the same rounding as converting part by part).

@@ -142,7 +142,7 @@ def action_to_pose(action: Any) -> np.ndarray:
     a = np.asarray(action, dtype=np.float64)
     if a.shape != (NUM_ACTUATED,):
         raise ValueError(f"action has shape {a.shape}, expected ({NUM_ACTUATED},)")
-    a = np.clip(a, -1.0, 1.0)
+    a = np.minimum(np.maximum(a, -1.0), 1.0)  # np.clip (NaN aside), without its wrapper's cost
     return ACTUATED_LOWER_RAD + (a + 1.0) * 0.5 * (ACTUATED_UPPER_RAD - ACTUATED_LOWER_RAD)
 
 
@@ -213,7 +213,8 @@ class Nao:
             raise ValueError(f"{URDF_PATH} lacks the joints {missing}")
         self.joint_indices: np.ndarray = np.array([self._joint_index[n] for n in ACTUATED_JOINTS])
         # The motor command covers all 26 joints: the 25 actuated ones, then the coupled one.
-        self._motor_indices = [*self.joint_indices.tolist(), self._joint_index[COUPLED_JOINT]]
+        self._actuated_indices = self.joint_indices.tolist()
+        self._motor_indices = [*self._actuated_indices, self._joint_index[COUPLED_JOINT]]
         self._coupled_source = ACTUATED_JOINTS.index(COUPLED_TO)
         self._all_indices = [self._joint_index[spec.name] for spec in JOINTS]
         specs = [*_ACTUATED_SPECS, JOINT_BY_NAME[COUPLED_JOINT]]
@@ -259,6 +260,7 @@ class Nao:
         # PyBullet reports the base pose at its centre of mass; the torso frame sits at this offset from it.
         base_info = client.getDynamicsInfo(self.body_id, -1)
         self._torso_com_offset = np.array(base_info[3])
+        self._com_to_torso_origin = -self._torso_com_offset  # in the CoM frame (the offset orn is identity)
         self._torso_com_offset_orn = tuple(base_info[4])
         # The CoM-to-torso transform is a constant: inverted once, not at every torso read.
         self._com_to_torso = client.invertTransform(self._torso_com_offset.tolist(), self._torso_com_offset_orn)
@@ -354,7 +356,7 @@ class Nao:
         q = np.asarray(targets_rad, dtype=np.float64)
         if q.shape != (NUM_ACTUATED,):
             raise ValueError(f"targets_rad has shape {q.shape}, expected ({NUM_ACTUATED},)")
-        if not np.all(np.isfinite(q)):
+        if not np.isfinite(q).all():
             raise ValueError(f"targets_rad must be finite, got {q}")
         q = np.minimum(np.maximum(q, ACTUATED_LOWER_RAD), ACTUATED_UPPER_RAD)  # np.clip, without its wrapper's cost
         targets = [*q.tolist(), float(q[self._coupled_source])]
@@ -372,10 +374,8 @@ class Nao:
     # ------------------------------------------------------------------ sensors
     def read_joints(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions (rad) and velocities (rad/s) of the 25 actuated joints, from one getJointStates call."""
-        states = self.client.getJointStates(self.body_id, self.joint_indices.tolist())
-        positions = np.array([s[0] for s in states])
-        velocities = np.array([s[1] for s in states])
-        return positions, velocities
+        positions, velocities, _, _ = zip(*self.client.getJointStates(self.body_id, self._actuated_indices))
+        return np.array(positions), np.array(velocities)
 
     def joint_positions(self) -> np.ndarray:
         """Angles (rad) of the 25 actuated joints, ACTUATED_JOINTS order."""
@@ -415,7 +415,7 @@ class Nao:
 
     def _torso_origin_velocity(self, v_com, omega, com_orn) -> np.ndarray:
         rot = np.array(self.client.getMatrixFromQuaternion(com_orn)).reshape(3, 3)
-        lever = rot @ (-self._torso_com_offset)  # torso origin relative to the torso's CoM (offset orn is identity)
+        lever = rot @ self._com_to_torso_origin  # torso origin relative to the torso's CoM, world axes
         (w0, w1, w2), (l0, l1, l2) = omega, lever.tolist()
         # omega x lever, written out: np.cross costs more than the rest of this method for 3-vectors
         return np.array(v_com) + np.array([w1 * l2 - w2 * l1, w2 * l0 - w0 * l2, w0 * l1 - w1 * l0])
