@@ -41,7 +41,7 @@ from robosoccer.config import PenaltyEnvConfig, validate
 from robosoccer.envs import penalty_obs, skill_mode
 from robosoccer.envs.render import render_rgb
 from robosoccer.envs.starts import draw_start, end_rewards
-from robosoccer.perception.keeper_view import KeeperPerception
+from robosoccer.perception.keeper_view import BallEstimate, KeeperPerception
 from robosoccer.rules.referee import ABORTED, TIMEOUT, Referee
 from robosoccer.rules.shots import Shot
 from robosoccer.sim.field import BALL_RADIUS_M
@@ -162,7 +162,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.shot = start.shot
         self.referee.reset()
         self.perception.reset()
-        self.perception.sample(0.0, self.rng)
+        sensed = penalty_obs.sense(self.scene)
+        self.perception.sample(0.0, self.rng, sensed.torso[KEEPER])
         self.agents = list(AGENTS)
         self.cycles = 0
         self.outcome = None
@@ -170,11 +171,11 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         if self.action_mode == "skill":
             self.keeper_skills.reset(STAND_POSE_ARRAY)
             self.set_piece.reset(STAND_POSE_ARRAY)
-        sensed = penalty_obs.sense(self.scene)
         self._accelerometer = {a: self._imu(a, sensed) for a in AGENTS}
         self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
-        observations = {a: self._observe(a, sensed) for a in self.agents}
-        infos = {a: self._info(a, 0.0, sensed) for a in self.agents}
+        ball = self.perception.estimate(0.0, sensed.torso[KEEPER])
+        observations = {a: self._observe(a, sensed, ball) for a in self.agents}
+        infos = {a: self._info(a, 0.0, sensed, ball) for a in self.agents}
         for observer in self.observers:
             observer.on_reset(self, seed, options)
         return observations, infos
@@ -199,7 +200,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             outcome = ABORTED
         else:
             if self.cycles % self.sample_every == 0:
-                self.perception.sample(self.scene.time_s, self.rng)
+                self.perception.sample(self.scene.time_s, self.rng, sensed.torso[KEEPER])
             for agent in AGENTS:
                 self._accelerometer[agent] = self._imu(agent, sensed)
         timed_out = outcome is None and self.cycles >= self.max_cycles
@@ -209,12 +210,13 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.outcome = outcome
         done = outcome is not None
         rewards = self._rewards(outcome)
-        observations = {a: self._observe(a, sensed) for a in self.agents}
+        ball = self.perception.estimate(self.scene.time_s, sensed.torso[KEEPER])  # what the keeper believes
+        observations = {a: self._observe(a, sensed, ball) for a in self.agents}
         if outcome == ABORTED:  # what the bodies hold is not physics any more; keep the spaces' promise
             observations = {a: np.nan_to_num(o, nan=0.0) for a, o in observations.items()}
         terminations = {a: done and not cut_short for a in self.agents}
         truncations = {a: cut_short for a in self.agents}
-        infos = {a: self._info(a, rewards[a], sensed) for a in self.agents}
+        infos = {a: self._info(a, rewards[a], sensed, ball) for a in self.agents}
         if done:
             self.agents = []
         for observer in self.observers:
@@ -318,16 +320,15 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
     def _imu(self, agent: str, sensed: penalty_obs.Sensed) -> np.ndarray:
         return self.scene.robots[agent].imu_acceleration(self.control_dt_s, sensed.torso[agent])
 
-    def _observe(self, agent: str, sensed: penalty_obs.Sensed) -> np.ndarray:
+    def _observe(self, agent: str, sensed: penalty_obs.Sensed, ball: BallEstimate) -> np.ndarray:
         observation = penalty_obs.observe(
             self.scene, sensed, agent, OPPONENT[agent], self._accelerometer[agent], self._time_left()
         )
         if agent == KEEPER and self.config.perception.mode != "truth":
-            penalty_obs.put_perceived_ball(self.scene, sensed, observation,
-                                           self.perception.estimate(self.scene.time_s))
+            penalty_obs.put_perceived_ball(self.scene, sensed, observation, ball)
         return observation
 
-    def _info(self, agent: str, reward: float, sensed: penalty_obs.Sensed) -> dict[str, Any]:
+    def _info(self, agent: str, reward: float, sensed: penalty_obs.Sensed, ball: BallEstimate) -> dict[str, Any]:
         robot = self.scene.robots[agent]
         info: dict[str, Any] = {
             "outcome": self.outcome,
@@ -338,7 +339,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         if self.action_mode == "skill":
             info.update(self.set_piece.info() if agent == STRIKER else self.keeper_skills.info())
         if agent == KEEPER:
-            info["ball"] = self.perception.estimate(self.scene.time_s).as_info()
+            info["ball"] = ball.as_info()
         elif self.shot is not None:
             info["shot"] = self.shot.as_dict()
         if self.outcome == ABORTED:

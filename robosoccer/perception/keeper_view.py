@@ -21,7 +21,7 @@ from robosoccer.config import PerceptionConfig
 from robosoccer.perception.ball_track import track_points
 from robosoccer.perception.noisy import NoiseModel
 from robosoccer.sim.field import GOAL_LINE_X_M, PENALTY_MARK_X_M
-from robosoccer.sim.nao import Nao
+from robosoccer.sim.nao import Nao, TorsoState
 
 HISTORY_S = 2.0  # sightings older than this are forgotten
 
@@ -94,13 +94,13 @@ class KeeperPerception:
         self.history = []
         self.last_sample_seen = False
 
-    def _keeper_pose(self) -> tuple[np.ndarray, float]:
-        torso, quaternion = self.robot.torso_frame()
+    def _keeper_pose(self, keeper: TorsoState | None) -> tuple[np.ndarray, float]:
+        torso, quaternion = (keeper.position, keeper.quaternion) if keeper else self.robot.torso_frame()
         return np.asarray(torso[:2]), self.client.getEulerFromQuaternion(quaternion)[2]
 
-    def _sight(self, time_s: float, rng: np.random.Generator) -> tuple[float, float] | None:
+    def _sight(self, time_s: float, rng: np.random.Generator, keeper: TorsoState | None) -> tuple[float, float] | None:
         """The ball's field position as the keeper sees it now, or None."""
-        keeper_xy, heading = self._keeper_pose()
+        keeper_xy, heading = self._keeper_pose(keeper)
         if self.camera is not None:
             sighting = self.camera.sight(time_s)
         else:
@@ -116,16 +116,16 @@ class KeeperPerception:
         return (float(keeper_xy[0] + sighting.distance_m * math.cos(angle)),
                 float(keeper_xy[1] + sighting.distance_m * math.sin(angle)))
 
-    def sample(self, time_s: float, rng: np.random.Generator) -> None:
-        """Take one sighting (call every 1 / sample_hz s)."""
-        seen = self._sight(time_s, rng)
+    def sample(self, time_s: float, rng: np.random.Generator, keeper: TorsoState | None = None) -> None:
+        """Take one sighting (call every 1 / sample_hz s). ``keeper``: the keeper's torso now, if already read."""
+        seen = self._sight(time_s, rng, keeper)
         self.last_sample_seen = seen is not None
         if seen is not None:
             self.history.append(Seen(time_s, seen))
         self.history = [s for s in self.history if time_s - s.time_s <= HISTORY_S]
 
-    def estimate(self, time_s: float) -> BallEstimate:
-        keeper_xy, _ = self._keeper_pose()
+    def estimate(self, time_s: float, keeper: TorsoState | None = None) -> BallEstimate:
+        keeper_xy, _ = self._keeper_pose(keeper)
         keeper = (float(keeper_xy[0]), float(keeper_xy[1]))
         if not self.history:
             return BallEstimate(False, None, (PENALTY_MARK_X_M, 0.0), (0.0, 0.0), 0.0, False, None, keeper)
