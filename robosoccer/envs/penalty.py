@@ -337,7 +337,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             "time_s": self.scene.time_s,
         }
         if self.action_mode == "skill":
-            info.update(self.set_piece.info() if agent == STRIKER else self.keeper_skills.info())
+            info.update(self.set_piece.info() if agent == STRIKER else self.keeper_skills.info(sensed.torso[KEEPER]))
         if agent == KEEPER:
             info["ball"] = ball.as_info()
         elif self.shot is not None:

@@ -29,7 +29,7 @@ from gymnasium import spaces
 
 from robosoccer.sim.field import GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
 from robosoccer.sim.motions import Keyframe, Motion, MotionPlayer
-from robosoccer.sim.nao import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao
+from robosoccer.sim.nao import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao, TorsoState
 from robosoccer.sim.skills.base import STANDING, posture
 from robosoccer.sim.skills.kick import ball_position_for_kick
 from robosoccer.sim.skills.registry import SKILLS
@@ -135,8 +135,9 @@ class KeeperSkills:
         return self.targets
 
 
-    def info(self) -> dict[str, Any]:
-        current = posture(self.robot)  # read once: mask and posture come from the same reading
+    def info(self, state: TorsoState | None = None) -> dict[str, Any]:
+        """``state``: the keeper's ``torso_state()`` of this instant, when the caller has read it."""
+        current = posture(self.robot, state)  # read once: mask and posture come from the same reading
         return {
             "deciding": self.deciding,
             "action_mask": action_mask(current),

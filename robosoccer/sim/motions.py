@@ -226,7 +226,12 @@ class MotionPlayer:
         """True once the last keyframe's time has passed and the rate-limited targets have reached it."""
         if self.motion is None or self._interrupted:
             return True
-        return self.elapsed_s >= self.motion.duration_s - 1e-9 and bool(np.allclose(self._last, self._poses[-1]))
+        if self.elapsed_s < self.motion.duration_s - 1e-9:
+            return False
+        # np.allclose(self._last, self._poses[-1]) written out (targets are finite): its wrapper costs
+        # ten times the comparison, and ``done`` is asked several times per control step.
+        last_pose = self._poses[-1]
+        return bool((np.abs(self._last - last_pose) <= 1e-8 + 1e-5 * np.abs(last_pose)).all())
 
     def interrupt(self) -> None:
         self._interrupted = True

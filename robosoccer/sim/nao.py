@@ -374,7 +374,8 @@ class Nao:
     # ------------------------------------------------------------------ sensors
     def read_joints(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions (rad) and velocities (rad/s) of the 25 actuated joints, from one getJointStates call."""
-        positions, velocities, _, _ = zip(*self.client.getJointStates(self.body_id, self._actuated_indices))
+        states = self.client.getJointStates(self.body_id, self._actuated_indices)
+        positions, velocities, _, _ = zip(*states, strict=True)
         return np.array(positions), np.array(velocities)
 
     def joint_positions(self) -> np.ndarray:

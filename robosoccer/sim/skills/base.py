@@ -18,7 +18,7 @@ import pybullet as p
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, Field
 from robosoccer.sim.motions import Motion, MotionPlayer
-from robosoccer.sim.nao import STAND_POSE_ARRAY, Nao
+from robosoccer.sim.nao import STAND_POSE_ARRAY, Nao, TorsoState
 from robosoccer.sim.world import PHYSICS_HZ, World
 
 STANDING = "standing"
@@ -30,14 +30,16 @@ POSTURES = (STANDING, LYING_LEFT, LYING_RIGHT, LYING_BACK, LYING_FRONT)
 STANDING_TILT_RAD = math.radians(45.0)
 
 
-def posture(robot: Nao) -> str:
+def posture(robot: Nao, state: TorsoState | None = None) -> str:
     """Standing while the torso leans less than 45 degrees; else the side it lies on.
 
     The torso's own axes in the world tell the side: x forward, y to its left, z up its spine.
+    ``state``: the robot's ``torso_state()`` of this instant, when the caller has read it.
     """
-    if robot.torso_tilt_rad() < STANDING_TILT_RAD:
+    if robot.torso_tilt_rad(state) < STANDING_TILT_RAD:
         return STANDING
-    rotation = np.asarray(robot.client.getMatrixFromQuaternion(robot.torso_quaternion())).reshape(3, 3)
+    matrix = state.rotation if state else robot.client.getMatrixFromQuaternion(robot.torso_quaternion())
+    rotation = np.asarray(matrix).reshape(3, 3)
     forward_up, left_up = rotation[2, 0], rotation[2, 1]  # world-z components of the torso's x and y
     if abs(left_up) >= abs(forward_up):
         return LYING_LEFT if left_up < 0 else LYING_RIGHT
