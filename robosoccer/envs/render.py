@@ -39,6 +39,6 @@ def render_view(
     )
     _, _, rgba, _, _ = client.getCameraImage(
         width_px, height_px, view, projection, renderer=p.ER_TINY_RENDERER, shadow=1,
-        lightDirection=(1.0, 1.0, 2.0),
+        lightDirection=(1.0, 1.0, 2.0), flags=p.ER_NO_SEGMENTATION_MASK,  # the mask is not used
     )
     return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()

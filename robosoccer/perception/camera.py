@@ -104,7 +104,8 @@ class HeadCamera:
         forward, up = rotation[:, 0], rotation[:, 2]
         view = self.client.computeViewMatrix(position.tolist(), (position + forward).tolist(), up.tolist())
         rgba = self.client.getCameraImage(
-            self.width_px, self.height_px, view, self._projection, renderer=p.ER_TINY_RENDERER
+            self.width_px, self.height_px, view, self._projection, renderer=p.ER_TINY_RENDERER,
+            flags=p.ER_NO_SEGMENTATION_MASK,  # not used; skipping it saves ~7% of a frame
         )[2]
         return np.asarray(rgba, dtype=np.uint8).reshape(self.height_px, self.width_px, 4)[:, :, :3]
 

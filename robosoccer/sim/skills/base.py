@@ -149,7 +149,8 @@ class SkillBench:
         projection = self.client.computeProjectionMatrixFOV(
             fov=60.0, aspect=width_px / height_px, nearVal=0.05, farVal=20.0
         )
-        rgba = self.client.getCameraImage(width_px, height_px, view, projection, renderer=p.ER_TINY_RENDERER)[2]
+        rgba = self.client.getCameraImage(width_px, height_px, view, projection, renderer=p.ER_TINY_RENDERER,
+                                      flags=p.ER_NO_SEGMENTATION_MASK)[2]
         return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()
 
     def _sample(self, trace: Trace) -> None:
