@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tests.trajectory_hash import HASH_FILE, trajectory, trajectory_hash
+from tests.trajectory_hash import HASH_FILE, SKILL_HASH_FILE, trajectory, trajectory_hash
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -61,6 +61,18 @@ def test_fresh_process_reproduces_the_stored_trajectory_hash():
     stored = HASH_FILE.read_text().strip()
     printed = done.stdout.strip().splitlines()[-1]  # PyBullet prints its own banner lines first
     assert printed == stored, "regenerate with `python tests/trajectory_hash.py --write` if intended"
+
+
+def test_fresh_process_reproduces_the_stored_skill_duel_hash():
+    """Skill mode, all three perceptions, infos included: what the speed work on sensing must not change."""
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "tests" / "trajectory_hash.py"), "--skill"], capture_output=True, text=True,
+        cwd=ROOT, timeout=600,
+    )
+    assert done.returncode == 0, done.stderr
+    printed = done.stdout.strip().splitlines()[-1]
+    assert printed == SKILL_HASH_FILE.read_text().strip(), (
+        "regenerate with `python tests/trajectory_hash.py --skill --write` if intended")
 
 
 def test_hash_is_sensitive_to_the_seed():
