@@ -167,14 +167,15 @@ def observe(
     ox, oy, _ = opp.position.tolist()
     opp_yaw = client.getEulerFromQuaternion(opp.quaternion)[2]
     left, right = robot.foot_contacts()
-    gyro_world = np.array(own.angular_velocity)
-    world_to_torso = np.asarray(own.rotation).reshape(3, 3).T
+    # the gyro: the world angular velocity in torso axes, rotation.T @ omega on floats
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = own.rotation
+    w0, w1, w2 = own.angular_velocity
     values = [
         *joint_position.tolist(),
         *joint_velocity.tolist(),
         tz,
         *rpy,
-        *(world_to_torso @ gyro_world).tolist(),
+        r00 * w0 + r10 * w1 + r20 * w2, r01 * w0 + r11 * w1 + r21 * w2, r02 * w0 + r12 * w1 + r22 * w2,
         *np.asarray(accelerometer).tolist(),
         float(left), float(right),
         *_heading_xy(bx - tx, by - ty, c, s), bz,

@@ -260,8 +260,10 @@ class Nao:
         # PyBullet reports the base pose at its centre of mass; the torso frame sits at this offset from it.
         base_info = client.getDynamicsInfo(self.body_id, -1)
         self._torso_com_offset = np.array(base_info[3])
-        self._com_to_torso_origin = -self._torso_com_offset  # in the CoM frame (the offset orn is identity)
         self._torso_com_offset_orn = tuple(base_info[4])
+        if not np.allclose(self._torso_com_offset_orn, (0.0, 0.0, 0.0, 1.0)):
+            raise ValueError(f"{URDF_PATH}: the torso's inertial frame must not be rotated (the sensors assume it)")
+        self._com_to_torso_origin = (-self._torso_com_offset).tolist()  # in the CoM frame
         # The CoM-to-torso transform is a constant: inverted once, not at every torso read.
         self._com_to_torso = client.invertTransform(self._torso_com_offset.tolist(), self._torso_com_offset_orn)
         self._foot_boxes = self._read_foot_boxes()
@@ -411,15 +413,20 @@ class Nao:
         v_com, omega = self.client.getBaseVelocity(self.body_id)
         pos, orn = self.client.multiplyTransforms(com_pos, com_orn, *self._com_to_torso)
         orn = tuple(orn)
+        com_rotation = self.client.getMatrixFromQuaternion(com_orn)
         return TorsoState(com_pos, np.array(pos), orn, self.client.getMatrixFromQuaternion(orn),
-                          self._torso_origin_velocity(v_com, omega, com_orn), omega)
+                          self._torso_origin_velocity(v_com, omega, com_rotation), omega)
 
-    def _torso_origin_velocity(self, v_com, omega, com_orn) -> np.ndarray:
-        rot = np.array(self.client.getMatrixFromQuaternion(com_orn)).reshape(3, 3)
-        lever = rot @ self._com_to_torso_origin  # torso origin relative to the torso's CoM, world axes
-        (w0, w1, w2), (l0, l1, l2) = omega, lever.tolist()
-        # omega x lever, written out: np.cross costs more than the rest of this method for 3-vectors
-        return np.array(v_com) + np.array([w1 * l2 - w2 * l1, w2 * l0 - w0 * l2, w0 * l1 - w1 * l0])
+    def _torso_origin_velocity(self, v_com, omega, rotation) -> np.ndarray:
+        """Velocity of the torso frame's origin from the CoM's: v + omega x lever. ``rotation``: the CoM
+        frame's, as PyBullet reports it (the torso's up to rounding: the offset orientation is identity)."""
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation
+        o0, o1, o2 = self._com_to_torso_origin
+        # the lever (torso origin relative to the CoM, world axes) and omega x lever, on floats: numpy's
+        # call overhead is most of the cost for 3-vectors
+        l0, l1, l2 = r00 * o0 + r01 * o1 + r02 * o2, r10 * o0 + r11 * o1 + r12 * o2, r20 * o0 + r21 * o1 + r22 * o2
+        (w0, w1, w2), (v0, v1, v2) = omega, v_com
+        return np.array([v0 + (w1 * l2 - w2 * l1), v1 + (w2 * l0 - w0 * l2), v2 + (w0 * l1 - w1 * l0)])
 
     def torso_frame(self) -> tuple[np.ndarray, tuple[float, ...]]:
         """World position (m) and orientation quaternion (x, y, z, w) of the torso frame, in one read."""
@@ -441,7 +448,7 @@ class Nao:
         """World velocity (m/s) of the torso frame's origin."""
         v_com, omega = self.client.getBaseVelocity(self.body_id)
         com_orn = self.client.getBasePositionAndOrientation(self.body_id)[1]
-        return self._torso_origin_velocity(v_com, omega, com_orn)
+        return self._torso_origin_velocity(v_com, omega, self.client.getMatrixFromQuaternion(com_orn))
 
     def torso_angular_velocity(self) -> np.ndarray:
         """Angular velocity (rad/s) of the torso, in world axes."""
@@ -460,8 +467,12 @@ class Nao:
         velocity = state.linear_velocity
         accel = np.zeros(3) if self._prev_velocity is None else (velocity - self._prev_velocity) / dt
         self._prev_velocity = velocity
-        rot = np.array(state.rotation).reshape(3, 3)
-        return rot.T @ (accel - GRAVITY_WORLD_MPS2)
+        a0, a1, a2 = (accel - GRAVITY_WORLD_MPS2).tolist()
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = state.rotation
+        # rotation.T @ (a - g) on floats (world axes into torso axes)
+        return np.array([r00 * a0 + r10 * a1 + r20 * a2,
+                         r01 * a0 + r11 * a1 + r21 * a2,
+                         r02 * a0 + r12 * a1 + r22 * a2])
 
     def _ground_contacts(self) -> tuple[Any, ...]:
         return self.client.getContactPoints(bodyA=self.body_id, bodyB=self.ground_id)
