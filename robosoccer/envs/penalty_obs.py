@@ -155,7 +155,7 @@ def observe(
     """The observation of ``agent`` as a float32 vector laid out as OBSERVATION_FIELDS."""
     client = scene.client
     robot: Nao = scene.robots[agent]
-    joint_position, joint_velocity = robot.read_joints()
+    joint_position, joint_velocity = robot.joint_state_tuples()
     own, opp = sensed.torso[agent], sensed.torso[opponent]
     quaternion = own.quaternion
     rpy = client.getEulerFromQuaternion(quaternion)
@@ -171,8 +171,8 @@ def observe(
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = own.rotation
     w0, w1, w2 = own.angular_velocity
     values = [
-        *joint_position.tolist(),
-        *joint_velocity.tolist(),
+        *joint_position,
+        *joint_velocity,
         tz,
         *rpy,
         r00 * w0 + r10 * w1 + r20 * w2, r01 * w0 + r11 * w1 + r21 * w2, r02 * w0 + r12 * w1 + r22 * w2,

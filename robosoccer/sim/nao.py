@@ -376,9 +376,14 @@ class Nao:
     # ------------------------------------------------------------------ sensors
     def read_joints(self) -> tuple[np.ndarray, np.ndarray]:
         """Positions (rad) and velocities (rad/s) of the 25 actuated joints, from one getJointStates call."""
+        positions, velocities = self.joint_state_tuples()
+        return np.array(positions), np.array(velocities)
+
+    def joint_state_tuples(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """``read_joints`` as two tuples of floats, for callers that want floats, not arrays."""
         states = self.client.getJointStates(self.body_id, self._actuated_indices)
         positions, velocities, _, _ = zip(*states, strict=True)
-        return np.array(positions), np.array(velocities)
+        return positions, velocities
 
     def joint_positions(self) -> np.ndarray:
         """Angles (rad) of the 25 actuated joints, ACTUATED_JOINTS order."""
