@@ -302,8 +302,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         keeper_index = self._discrete_index(KEEPER, actions[KEEPER])
         setup = self._float_array(STRIKER, actions[STRIKER])
         targets = {KEEPER: self.keeper_skills.act(keeper_index)}
-        if not self.launcher:
-            targets[STRIKER] = self.set_piece.act(setup, self.scene.ball.position()[:2])
+        if not self.launcher:  # the ball's place matters only when the set-up is read
+            ball_xy = self.scene.ball.position()[:2] if self.set_piece.deciding else None
+            targets[STRIKER] = self.set_piece.act(setup, ball_xy)
         return targets
 
     def _rewards(self, outcome: str | None) -> dict[str, float]:

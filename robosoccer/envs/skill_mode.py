@@ -195,8 +195,11 @@ class StrikerSetPiece:
     def deciding(self) -> bool:
         return self.setup is None
 
-    def act(self, setup: np.ndarray, ball_xy: np.ndarray) -> np.ndarray:
+    def act(self, setup: np.ndarray, ball_xy: np.ndarray | None) -> np.ndarray:
+        """The striker's targets for this step; ``ball_xy`` (needed only while deciding) places it."""
         if self.setup is None:
+            if ball_xy is None:
+                raise ValueError("the striker's set-up step needs the ball's position")
             aim, height, power = (float(v) for v in setup)
             self.setup = {"aim": aim, "height": height, "power": power}
             offset = self.learned.ball_offset if self.learned is not None else None

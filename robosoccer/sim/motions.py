@@ -24,6 +24,7 @@ are errors naming the file and the keyframe). ``mirror`` turns a left motion int
 
 from __future__ import annotations
 
+import bisect
 import functools
 import math
 from dataclasses import dataclass, field
@@ -208,6 +209,7 @@ class MotionPlayer:
     motion: Motion | None = None
     elapsed_s: float = 0.0
     _times: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    _time_list: list[float] = field(default_factory=list)
     _poses: np.ndarray = field(default_factory=lambda: np.zeros((0, len(ACTUATED_JOINTS))))
     _origin: np.ndarray = field(default_factory=lambda: STAND_POSE_ARRAY.copy())
     _last: np.ndarray = field(default_factory=lambda: STAND_POSE_ARRAY.copy())
@@ -219,6 +221,7 @@ class MotionPlayer:
         self._origin = np.asarray(current_targets, dtype=np.float64).copy()
         self._last = self._origin.copy()
         self._times, self._poses = motion.resolved(self._origin)
+        self._time_list = self._times.tolist()
         self._interrupted = False
 
     @property
@@ -244,7 +247,7 @@ class MotionPlayer:
             return self._blend(self._origin, poses[0], a)
         if time_s >= times[-1]:
             return poses[-1].copy()
-        j = int(np.searchsorted(times, time_s, side="right"))
+        j = bisect.bisect_right(self._time_list, time_s)  # np.searchsorted(side="right"), on floats
         a = (time_s - times[j - 1]) / (times[j] - times[j - 1])
         return self._blend(poses[j - 1], poses[j], a)
 
@@ -262,5 +265,5 @@ class MotionPlayer:
         self.elapsed_s += dt_s
         wanted = self.targets_at(self.elapsed_s)
         limit = MAX_SPEED_RADPS * dt_s
-        self._last = self._last + np.clip(wanted - self._last, -limit, limit)
+        self._last = self._last + np.minimum(np.maximum(wanted - self._last, -limit), limit)  # np.clip, cheaper
         return self._last.copy()
