@@ -226,31 +226,43 @@ def kick_training(episodes: int) -> dict[str, float]:
         return {"wall_s": time.perf_counter() - started}
 
 
-_WORKER: dict[str, Any] = {}  # one env and its policies per worker process, made at its first job
+_WORKER: dict[str, Any] = {}  # one env and its policies per worker process, made when the process starts
+
+
+def _start_worker(barrier) -> None:
+    import torch
+
+    torch.set_num_threads(1)
+    env = _env("skill", max_cycles=900)
+    _WORKER.update(env=env, policies=_policies(env, "skill", "scripted"), barrier=barrier)
+
+
+def _wait_for_all_workers(_: int) -> int:
+    """A warm-up job: returns once every worker holds one, so all of them are started and warm."""
+    _WORKER["barrier"].wait(timeout=300)
+    return 0
 
 
 def _duels_in_this_process(first_seed: int, count: int) -> int:
     from robosoccer.match import play_duels
 
-    if not _WORKER:
-        import torch
-
-        torch.set_num_threads(1)
-        env = _env("skill", max_cycles=900)
-        _WORKER.update(env=env, policies=_policies(env, "skill", "scripted"))
     play_duels(_WORKER["env"], *_WORKER["policies"], count, seed=first_seed)
     return count
 
 
-def worker_scaling(duels: int, chunk: int = 2) -> dict[str, float]:
+def worker_scaling(duels: int, chunk: int = 1) -> dict[str, float]:
     """Evaluation duels per second with 1 and 2 worker processes: the same duels in jobs of ``chunk``
     duels, handed to whichever worker is free (as the experiments do), so duels of unequal length
-    balance out."""
+    balance out. Timing starts once every worker has built its env and played a duel."""
+    import multiprocessing
+
     rates = {}
     firsts = list(range(0, duels, chunk))
     for workers in (1, 2):
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            list(pool.map(_duels_in_this_process, [0] * workers, [1] * workers))  # start-up, untimed
+        barrier = multiprocessing.Barrier(workers)
+        with ProcessPoolExecutor(max_workers=workers, initializer=_start_worker, initargs=(barrier,)) as pool:
+            list(pool.map(_wait_for_all_workers, range(workers)))
+            list(pool.map(_duels_in_this_process, [10_000] * workers, [1] * workers))  # caches warm, untimed
             started = time.perf_counter()
             done = sum(pool.map(_duels_in_this_process, firsts, [min(chunk, duels - f) for f in firsts]))
             rates[workers] = done / (time.perf_counter() - started)
