@@ -20,3 +20,20 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
                                        "skill_camera_real_time_factor", "reset_ms", "reset_memory_growth_mb",
                                        "kick_training_400_s", "two_worker_speedup"}
     assert all(isinstance(t["met"], bool) for t in figures["targets"].values())
+
+
+def test_step_costs_split_a_control_step_into_its_stages_and_bullets_phases():
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    import step_costs
+
+    for mode in ("joint", "skill"):
+        whole, costs = step_costs.env_stage_costs(mode, "random", 30)
+        assert costs["physics"] > 0 and costs["_observe"] > 0 and costs["sense"] > 0
+        assert ("_joint_targets" if mode == "joint" else "_skill_targets") in costs
+        timed_stages = sum(v for k, v in costs.items() if k != "not in a stage")
+        assert timed_stages <= whole * 1.001 and abs(timed_stages + costs["not in a stage"] - whole) < 1e-6 * whole
+    phases = step_costs.bullet_phase_costs(20)
+    assert phases["internalSingleStepSimulation"] >= phases["solveGroup"] > 0  # the solver inside the step
