@@ -169,7 +169,7 @@ def _validated_pose(pose: np.ndarray | None, what: str) -> np.ndarray:
 @dataclass(frozen=True, slots=True)
 class TorsoState:
     """The torso at one instant, from one pose read and one velocity read (``Nao.torso_state``): what the
-    env's sensors need after a control step, so each robot is read twice per step instead of ~15 times."""
+    env's sensors need after a control step, so each robot is read twice per step instead of about nine times."""
 
     com_position: tuple[float, float, float]  # the base link's centre of mass, as PyBullet holds it (m)
     position: np.ndarray  # the torso frame's origin, world (m)
