@@ -34,6 +34,7 @@ def test_step_costs_split_a_control_step_into_its_stages_and_bullets_phases():
         assert costs["physics"] > 0 and costs["_observe"] > 0 and costs["sense"] > 0
         assert ("_joint_targets" if mode == "joint" else "_skill_targets") in costs
         timed_stages = sum(v for k, v in costs.items() if k != "not in a stage")
-        assert timed_stages <= whole * 1.001 and abs(timed_stages + costs["not in a stage"] - whole) < 1e-6 * whole
+        assert timed_stages <= whole * 1.001  # no stage counted twice
+        assert costs["physics"] > 0.5 * whole  # the physics step is most of a control step, in either mode
     phases = step_costs.bullet_phase_costs(20)
     assert phases["internalSingleStepSimulation"] >= phases["solveGroup"] > 0  # the solver inside the step

@@ -120,13 +120,8 @@ _STATE_LOW = state_space().low
 _STATE_HIGH = state_space().high
 
 
-def _to_heading_frame(vector_xy: np.ndarray, yaw_rad: float) -> np.ndarray:
-    c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-    return np.array([c * vector_xy[0] + s * vector_xy[1], -s * vector_xy[0] + c * vector_xy[1]])
-
-
 def _heading_xy(x: float, y: float, c: float, s: float) -> tuple[float, float]:
-    """(x, y) in the heading frame whose yaw has cosine c and sine s: ``_to_heading_frame`` on floats."""
+    """The field-frame vector (x, y) in the heading frame whose yaw has cosine c and sine s."""
     return c * x + s * y, -s * x + c * y
 
 
@@ -210,10 +205,10 @@ def put_perceived_ball(scene: PenaltyScene, sensed: Sensed, observation: np.ndar
     (``robosoccer.perception.keeper_view.BallEstimate``): the last sighting and the two-sample velocity,
     in the keeper's heading frame, the ball on the ground."""
     keeper = sensed.torso["keeper_0"]
-    torso = keeper.position
+    tx, ty, _ = keeper.position.tolist()
     yaw = scene.client.getEulerFromQuaternion(keeper.quaternion)[2]
-    position = np.asarray(estimate.position_xy) - np.asarray(torso[:2])
-    place = OBSERVATION_SLICES["ball_position"]
-    observation[place] = (*_to_heading_frame(position, yaw), BALL_RADIUS_M)
-    observation[OBSERVATION_SLICES["ball_velocity"]] = (*_to_heading_frame(np.asarray(estimate.velocity_xy), yaw), 0.0)
+    c, s = math.cos(yaw), math.sin(yaw)
+    (bx, by), (vx, vy) = estimate.position_xy, estimate.velocity_xy
+    observation[OBSERVATION_SLICES["ball_position"]] = (*_heading_xy(bx - tx, by - ty, c, s), BALL_RADIUS_M)
+    observation[OBSERVATION_SLICES["ball_velocity"]] = (*_heading_xy(vx, vy, c, s), 0.0)
     np.clip(observation, _OBS_LOW, _OBS_HIGH, out=observation)
