@@ -70,11 +70,54 @@ def test_a_rolling_ball_slows_down_and_stops_on_the_carpet():
     assert speed_end < 0.01
 
 
+def _colour_below(client, x: float, y: float) -> np.ndarray:
+    """The rendered colour straight below a camera 0.5 m above (x, y): the pixel at the image's centre."""
+    view = client.computeViewMatrix((x, y, 0.5), (x, y, 0.0), (1.0, 0.0, 0.0))
+    projection = client.computeProjectionMatrixFOV(fov=20.0, aspect=1.0, nearVal=0.05, farVal=2.0)
+    rgba = client.getCameraImage(33, 33, view, projection, renderer=p.ER_TINY_RENDERER)[2]
+    return np.asarray(rgba, dtype=np.uint8).reshape(33, 33, 4)[16, 16, :3].astype(int)
+
+
 def test_lines_are_painted_but_do_not_collide():
     world = World()
     pitch = Field(world.client)
-    shapes = world.client.getVisualShapeData(pitch.ground_id)
-    assert len(shapes) > 40  # carpet plus every line segment
+    white, green = (255, 255, 255), np.array([0.13, 0.55, 0.18]) * 255
+
+    def looks_like(colour, reference) -> bool:  # the renderer shades a flat surface seen from above
+        return np.abs(colour / max(colour.max(), 1) - np.divide(reference, max(reference))).max() < 0.15
+
+    on_lines = [(field.PENALTY_MARK_X_M, 0.0), (0.0, 1.0), (field.GOAL_LINE_X_M, 1.0),
+                (-field.GOAL_LINE_X_M, -2.5), (1.0, field.FIELD_WIDTH_M / 2),
+                (0.0, field.CENTRE_CIRCLE_DIAMETER_M / 2)]
+    between_lines = [(field.PENALTY_MARK_X_M + 0.3, 0.0), (-1.0, 1.0), (2.0, -2.0), (0.3, 0.3)]
+    for x, y in on_lines:
+        assert looks_like(_colour_below(world.client, x, y), white), (x, y)
+    for x, y in between_lines:
+        assert looks_like(_colour_below(world.client, x, y), green), (x, y)
     assert len(world.client.getCollisionShapeData(pitch.ground_id, -1)) == 1  # the carpet only
     assert p.GEOM_BOX == world.client.getCollisionShapeData(pitch.ground_id, -1)[0][2]
     world.close()
+
+
+def test_the_drawn_tiles_cover_the_carpet_and_lines_exactly():
+    """The meshes are tilings: their areas add up to the carpet's and to the lines' (no gaps, no overlaps
+    within a line), and no tile is bigger than TILE_M."""
+    generator = load_generator()
+
+    def tiles(obj_text):
+        vertices = [tuple(map(float, line.split()[1:])) for line in obj_text.splitlines() if line.startswith("v ")]
+        return np.array(vertices).reshape(-1, 4, 3)
+
+    def areas(quads):
+        edges_a, edges_b = quads[:, 1] - quads[:, 0], quads[:, 3] - quads[:, 0]
+        return np.linalg.norm(np.cross(edges_a, edges_b), axis=1)
+
+    carpet = tiles(generator.carpet_obj())
+    length, width = field.FIELD_LENGTH_M + 2 * field.BORDER_STRIP_M, field.FIELD_WIDTH_M + 2 * field.BORDER_STRIP_M
+    assert np.isclose(areas(carpet).sum(), length * width, rtol=1e-4)
+    assert np.allclose(carpet[:, :, 2], 0.0)  # the carpet box's top face
+    lines = tiles(generator.lines_obj())
+    assert np.isclose(areas(lines).sum(), sum(b[2] * b[3] for b in generator.field_line_boxes()), rtol=1e-4)
+    for quads in (carpet, lines):
+        sides = np.linalg.norm(quads[:, 1] - quads[:, 0], axis=1), np.linalg.norm(quads[:, 3] - quads[:, 0], axis=1)
+        assert max(np.max(sides[0]), np.max(sides[1])) <= generator.TILE_M + 1e-4

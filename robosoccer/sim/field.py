@@ -2,7 +2,7 @@
 
 Coordinates: the field centre is the origin, x runs along the field, y across it, z up. The duel is
 played on the goal at negative x (its goal line at x = -FIELD_LENGTH_M / 2); the striker shoots
-towards -x. Every dimension lives here once, in metres; `scripts/make_field_urdfs.py` writes the URDF
+towards -x. Every dimension lives here once, in metres; `scripts/make_field_urdfs.py` writes the URDF (and OBJ)
 files from these constants and a test checks that the committed files match.
 """
 
