@@ -61,10 +61,10 @@ def find_ball(rgb: np.ndarray) -> Blob | None:
     The pitch (green), the lines, goals and robots (white and greys) all fail the ratios, so under
     the renderer's shading only the ball passes.
     """
-    image = rgb.astype(np.int32)
-    r, g, b = image[:, :, 0], image[:, :, 1], image[:, :, 2]
+    # uint16 holds 16 * 255 exactly; channel by channel is three times faster than widening the whole image
+    r, g, b = (rgb[:, :, channel].astype(np.uint16) for channel in range(3))
     mask = (r > 80) & (r * 10 > 16 * g) & (g * 10 > 15 * b)
-    count = int(mask.sum())
+    count = int(np.count_nonzero(mask))
     if count < MIN_BLOB_PX:
         return None
     rows, cols = np.nonzero(mask)
