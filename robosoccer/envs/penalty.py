@@ -45,7 +45,7 @@ from robosoccer.perception.keeper_view import BallEstimate, KeeperPerception
 from robosoccer.rules.referee import ABORTED, TIMEOUT, Referee
 from robosoccer.rules.shots import Shot
 from robosoccer.sim.field import BALL_RADIUS_M
-from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, action_to_pose
+from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, clipped_action_to_pose
 from robosoccer.sim.scene import KEEPER, STRIKER, PenaltyScene
 from robosoccer.sim.skills.base import STANDING, posture
 from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld
@@ -225,8 +225,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
 
     def _physics_fault(self, sensed: penalty_obs.Sensed) -> str | None:
         """Why the world can no longer be trusted (non-finite or exploded poses), or None."""
-        speed = sensed.ball_velocity.tolist()
-        values = [*sensed.ball_position.tolist(), *speed]
+        speed = sensed.ball_velocity
+        values = [*sensed.ball_position, *speed]
         for agent in AGENTS:
             values += sensed.torso[agent].com_position
         if not all(math.isfinite(v) for v in values):
@@ -279,7 +279,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         return np.minimum(np.maximum(array.astype(np.float64), space.low), space.high)  # np.clip: finite here
 
     def _joint_targets(self, agent: str, action: Any) -> np.ndarray:
-        return action_to_pose(self._float_array(agent, action))
+        return clipped_action_to_pose(self._float_array(agent, action))  # checked and clipped to [-1, 1]
 
     def _discrete_index(self, agent: str, action: Any) -> int:
         n = self._action_spaces[agent].n

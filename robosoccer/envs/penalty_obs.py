@@ -134,13 +134,13 @@ class Sensed:
     """What one control step's sensing reads of the world, once: the ball and each robot's torso. The
     observations, the accelerometers, the infos and the fault check all use it, so none reads again."""
 
-    ball_position: np.ndarray
-    ball_velocity: np.ndarray
+    ball_position: tuple[float, float, float]  # field frame (m)
+    ball_velocity: tuple[float, float, float]  # field frame (m/s)
     torso: dict[str, TorsoState]
 
 
 def sense(scene: PenaltyScene) -> Sensed:
-    return Sensed(scene.ball.position(), scene.ball.velocity(),
+    return Sensed(scene.ball.position_tuple(), scene.ball.velocity_tuple(),
                   {name: robot.torso_state() for name, robot in scene.robots.items()})
 
 
@@ -148,19 +148,17 @@ def observe(
     scene: PenaltyScene, sensed: Sensed, agent: str, opponent: str, accelerometer: np.ndarray, time_left: float
 ) -> np.ndarray:
     """The observation of ``agent`` as a float32 vector laid out as OBSERVATION_FIELDS."""
-    client = scene.client
     robot: Nao = scene.robots[agent]
     joint_position, joint_velocity = robot.joint_state_tuples()
     own, opp = sensed.torso[agent], sensed.torso[opponent]
-    quaternion = own.quaternion
-    rpy = client.getEulerFromQuaternion(quaternion)
+    rpy = own.rpy
     yaw = rpy[2]
     c, s = math.cos(yaw), math.sin(yaw)
     tx, ty, tz = own.position.tolist()
-    bx, by, bz = sensed.ball_position.tolist()
-    vx, vy, vz = sensed.ball_velocity.tolist()
+    bx, by, bz = sensed.ball_position
+    vx, vy, vz = sensed.ball_velocity
     ox, oy, _ = opp.position.tolist()
-    opp_yaw = client.getEulerFromQuaternion(opp.quaternion)[2]
+    opp_yaw = opp.rpy[2]
     left, right = robot.foot_contacts()
     # the gyro: the world angular velocity in torso axes, rotation.T @ omega on floats
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = own.rotation
@@ -206,7 +204,7 @@ def put_perceived_ball(scene: PenaltyScene, sensed: Sensed, observation: np.ndar
     in the keeper's heading frame, the ball on the ground."""
     keeper = sensed.torso["keeper_0"]
     tx, ty, _ = keeper.position.tolist()
-    yaw = scene.client.getEulerFromQuaternion(keeper.quaternion)[2]
+    yaw = keeper.rpy[2]
     c, s = math.cos(yaw), math.sin(yaw)
     (bx, by), (vx, vy) = estimate.position_xy, estimate.velocity_xy
     observation[OBSERVATION_SLICES["ball_position"]] = (*_heading_xy(bx - tx, by - ty, c, s), BALL_RADIUS_M)

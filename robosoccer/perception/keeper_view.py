@@ -95,18 +95,21 @@ class KeeperPerception:
         self.last_sample_seen = False
 
     def _keeper_pose(self, keeper: TorsoState | None) -> tuple[np.ndarray, float]:
-        torso, quaternion = (keeper.position, keeper.quaternion) if keeper else self.robot.torso_frame()
+        if keeper:
+            return np.asarray(keeper.position[:2]), keeper.rpy[2]
+        torso, quaternion = self.robot.torso_frame()
         return np.asarray(torso[:2]), self.client.getEulerFromQuaternion(quaternion)[2]
 
     def _sight(self, time_s: float, rng: np.random.Generator, keeper: TorsoState | None) -> tuple[float, float] | None:
         """The ball's field position as the keeper sees it now, or None."""
+        if self.settings.mode == "truth":
+            x, y, _ = self.client.getBasePositionAndOrientation(self.ball_body_id)[0]
+            return float(x), float(y)
         keeper_xy, heading = self._keeper_pose(keeper)
         if self.camera is not None:
             sighting = self.camera.sight(time_s)
         else:
             ball = np.asarray(self.client.getBasePositionAndOrientation(self.ball_body_id)[0][:2])
-            if self.settings.mode == "truth":
-                return float(ball[0]), float(ball[1])
             offset = ball - keeper_xy
             bearing = math.atan2(offset[1], offset[0]) - heading
             sighting = self.noise.sight(time_s, float(np.hypot(*offset)), bearing, rng)
@@ -122,19 +125,25 @@ class KeeperPerception:
         self.last_sample_seen = seen is not None
         if seen is not None:
             self.history.append(Seen(time_s, seen))
-        self.history = [s for s in self.history if time_s - s.time_s <= HISTORY_S]
+        # sightings are kept in time order, so the forgotten ones are at the front
+        forgotten = 0
+        while forgotten < len(self.history) and time_s - self.history[forgotten].time_s > HISTORY_S:
+            forgotten += 1
+        del self.history[:forgotten]
 
     def estimate(self, time_s: float, keeper: TorsoState | None = None) -> BallEstimate:
-        keeper_xy, _ = self._keeper_pose(keeper)
-        keeper = (float(keeper_xy[0]), float(keeper_xy[1]))
+        torso = keeper.position if keeper else self.robot.torso_frame()[0]
+        keeper = (float(torso[0]), float(torso[1]))
         if not self.history:
             return BallEstimate(False, None, (PENALTY_MARK_X_M, 0.0), (0.0, 0.0), 0.0, False, None, keeper)
         newest = self.history[-1]
-        older = [s for s in self.history if newest.time_s - s.time_s >= self.settings.track_baseline_s - 1e-9]
+        # the newest sighting at least a baseline older than the newest (the history is in time order)
+        baseline_s = self.settings.track_baseline_s - 1e-9
+        older = next((s for s in reversed(self.history) if newest.time_s - s.time_s >= baseline_s), None)
         age = time_s - newest.time_s
-        if not older:
+        if older is None:
             return BallEstimate(self.last_sample_seen, age, newest.xy, (0.0, 0.0), 0.0, False, None, keeper)
-        path = track_points(older[-1].time_s, older[-1].xy, newest.time_s, newest.xy, GOAL_LINE_X_M)
+        path = track_points(older.time_s, older.xy, newest.time_s, newest.xy, GOAL_LINE_X_M)
         return BallEstimate(
             self.last_sample_seen, age, newest.xy, path.velocity_xy, path.speed_mps, path.approaching,
             path.impact_y_m, keeper, tracked=True,

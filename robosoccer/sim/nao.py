@@ -73,6 +73,7 @@ NUM_ACTUATED = len(ACTUATED_JOINTS)  # 25
 _ACTUATED_SPECS = tuple(JOINT_BY_NAME[name] for name in ACTUATED_JOINTS)
 ACTUATED_LOWER_RAD = np.array([s.lower_rad for s in _ACTUATED_SPECS])
 ACTUATED_UPPER_RAD = np.array([s.upper_rad for s in _ACTUATED_SPECS])
+_ACTUATED_HALF_RANGE_RAD = 0.5 * (ACTUATED_UPPER_RAD - ACTUATED_LOWER_RAD)
 
 # Ready pose: knees slightly bent with hip pitch = ankle pitch = -knee / 2, so the torso is upright and
 # the soles flat; arms hang down at the sides, elbows a little bent, hands half open.
@@ -142,8 +143,13 @@ def action_to_pose(action: Any) -> np.ndarray:
     a = np.asarray(action, dtype=np.float64)
     if a.shape != (NUM_ACTUATED,):
         raise ValueError(f"action has shape {a.shape}, expected ({NUM_ACTUATED},)")
-    a = np.minimum(np.maximum(a, -1.0), 1.0)  # np.clip (NaN aside), without its wrapper's cost
-    return ACTUATED_LOWER_RAD + (a + 1.0) * 0.5 * (ACTUATED_UPPER_RAD - ACTUATED_LOWER_RAD)
+    return clipped_action_to_pose(np.minimum(np.maximum(a, -1.0), 1.0))  # np.clip (NaN aside), without its wrapper
+
+
+def clipped_action_to_pose(action: np.ndarray) -> np.ndarray:
+    """``action_to_pose`` for a float array already of shape (25,) and within [-1, 1] (no checks)."""
+    # The same numbers as lower + (a + 1) * 0.5 * (upper - lower): halving is exact in floating point.
+    return ACTUATED_LOWER_RAD + (action + 1.0) * _ACTUATED_HALF_RANGE_RAD
 
 
 def pose_to_action(pose: np.ndarray) -> np.ndarray:
@@ -177,6 +183,7 @@ class TorsoState:
     rotation: tuple[float, ...]  # that orientation as a row-major 3x3 matrix (torso axes to world)
     linear_velocity: np.ndarray  # of the torso frame's origin, world (m/s)
     angular_velocity: tuple[float, float, float]  # world axes (rad/s)
+    rpy: tuple[float, float, float]  # the orientation as PyBullet's roll, pitch, yaw (rad)
 
 
 class Nao:
@@ -420,7 +427,8 @@ class Nao:
         orn = tuple(orn)
         com_rotation = self.client.getMatrixFromQuaternion(com_orn)
         return TorsoState(com_pos, np.array(pos), orn, self.client.getMatrixFromQuaternion(orn),
-                          self._torso_origin_velocity(v_com, omega, com_rotation), omega)
+                          self._torso_origin_velocity(v_com, omega, com_rotation), omega,
+                          self.client.getEulerFromQuaternion(orn))
 
     def _torso_origin_velocity(self, v_com, omega, rotation) -> np.ndarray:
         """Velocity of the torso frame's origin from the CoM's: v + omega x lever. ``rotation``: the CoM
