@@ -133,6 +133,7 @@ TORSO_LINK = "torso"
 FOOT_LINKS = ("l_foot", "r_foot")
 ACCENT_LINKS = ("l_shoulder", "r_shoulder", "l_ankle", "r_ankle", "neck")
 GRAVITY_WORLD_MPS2 = np.array([0.0, 0.0, -9.81])
+_GRAVITY_WORLD_MPS2 = tuple(GRAVITY_WORLD_MPS2.tolist())
 
 
 def action_to_pose(action: Any) -> np.ndarray:
@@ -181,7 +182,7 @@ class TorsoState:
     position: np.ndarray  # the torso frame's origin, world (m)
     quaternion: tuple[float, float, float, float]  # the torso frame's orientation (x, y, z, w)
     rotation: tuple[float, ...]  # that orientation as a row-major 3x3 matrix (torso axes to world)
-    linear_velocity: np.ndarray  # of the torso frame's origin, world (m/s)
+    linear_velocity: tuple[float, float, float]  # of the torso frame's origin, world (m/s)
     angular_velocity: tuple[float, float, float]  # world axes (rad/s)
     rpy: tuple[float, float, float]  # the orientation as PyBullet's roll, pitch, yaw (rad)
 
@@ -275,7 +276,7 @@ class Nao:
         self._com_to_torso = client.invertTransform(self._torso_com_offset.tolist(), self._torso_com_offset_orn)
         self._foot_boxes = self._read_foot_boxes()
         self._height_cache: dict[bytes, float] = {}
-        self._prev_velocity: np.ndarray | None = None
+        self._prev_velocity: tuple[float, float, float] | None = None
         self.reset(position, yaw_rad, STAND_POSE_ARRAY)
 
     # ------------------------------------------------------------------ set-up helpers
@@ -430,7 +431,7 @@ class Nao:
                           self._torso_origin_velocity(v_com, omega, com_rotation), omega,
                           self.client.getEulerFromQuaternion(orn))
 
-    def _torso_origin_velocity(self, v_com, omega, rotation) -> np.ndarray:
+    def _torso_origin_velocity(self, v_com, omega, rotation) -> tuple[float, float, float]:
         """Velocity of the torso frame's origin from the CoM's: v + omega x lever. ``rotation``: the CoM
         frame's, as PyBullet reports it (the torso's up to rounding: the offset orientation is identity)."""
         r00, r01, r02, r10, r11, r12, r20, r21, r22 = rotation
@@ -439,7 +440,7 @@ class Nao:
         # call overhead is most of the cost for 3-vectors
         l0, l1, l2 = r00 * o0 + r01 * o1 + r02 * o2, r10 * o0 + r11 * o1 + r12 * o2, r20 * o0 + r21 * o1 + r22 * o2
         (w0, w1, w2), (v0, v1, v2) = omega, v_com
-        return np.array([v0 + (w1 * l2 - w2 * l1), v1 + (w2 * l0 - w0 * l2), v2 + (w0 * l1 - w1 * l0)])
+        return v0 + (w1 * l2 - w2 * l1), v1 + (w2 * l0 - w0 * l2), v2 + (w0 * l1 - w1 * l0)
 
     def torso_frame(self) -> tuple[np.ndarray, tuple[float, ...]]:
         """World position (m) and orientation quaternion (x, y, z, w) of the torso frame, in one read."""
@@ -461,7 +462,7 @@ class Nao:
         """World velocity (m/s) of the torso frame's origin."""
         v_com, omega = self.client.getBaseVelocity(self.body_id)
         com_orn = self.client.getBasePositionAndOrientation(self.body_id)[1]
-        return self._torso_origin_velocity(v_com, omega, self.client.getMatrixFromQuaternion(com_orn))
+        return np.array(self._torso_origin_velocity(v_com, omega, self.client.getMatrixFromQuaternion(com_orn)))
 
     def torso_angular_velocity(self) -> np.ndarray:
         """Angular velocity (rad/s) of the torso, in world axes."""
@@ -478,9 +479,14 @@ class Nao:
             raise ValueError(f"dt must be > 0 s, got {dt}")
         state = state or self.torso_state()
         velocity = state.linear_velocity
-        accel = np.zeros(3) if self._prev_velocity is None else (velocity - self._prev_velocity) / dt
+        g0, g1, g2 = _GRAVITY_WORLD_MPS2
+        # a - g on floats (numpy's per-call cost is most of the work for 3-vectors)
+        if self._prev_velocity is None:
+            a0, a1, a2 = 0.0 - g0, 0.0 - g1, 0.0 - g2
+        else:
+            (v0, v1, v2), (u0, u1, u2) = velocity, self._prev_velocity
+            a0, a1, a2 = (v0 - u0) / dt - g0, (v1 - u1) / dt - g1, (v2 - u2) / dt - g2
         self._prev_velocity = velocity
-        a0, a1, a2 = (accel - GRAVITY_WORLD_MPS2).tolist()
         r00, r01, r02, r10, r11, r12, r20, r21, r22 = state.rotation
         # rotation.T @ (a - g) on floats (world axes into torso axes)
         return np.array([r00 * a0 + r10 * a1 + r20 * a2,
