@@ -229,11 +229,11 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         values = [*sensed.ball_position, *speed]
         for agent in AGENTS:
             values += sensed.torso[agent].com_position
-        if not all(math.isfinite(v) for v in values):
+        if not all(map(math.isfinite, values)):
             return "a body's pose or the ball's velocity became non-finite"
-        if max(abs(v) for v in values[:3] + values[6:]) > FAULT_DISTANCE_M:
+        if max(map(abs, values[:3] + values[6:])) > FAULT_DISTANCE_M:
             return f"a body flew more than {FAULT_DISTANCE_M:g} m from the centre of the field"
-        if max(abs(v) for v in speed) > FAULT_SPEED_MPS:
+        if max(map(abs, speed)) > FAULT_SPEED_MPS:
             return f"the ball moved faster than {FAULT_SPEED_MPS:g} m/s"
         return None
 
@@ -250,6 +250,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         return None
 
     def _check_agents(self, actions: dict[str, Any]) -> None:
+        if isinstance(actions, dict) and actions.keys() == set(self.agents):
+            return  # the usual case: one action for each agent still playing
         if not isinstance(actions, dict):
             raise InvalidActionError(f"actions must be a dict of agent name to action, got {type(actions).__name__}")
         unknown = sorted(set(actions) - set(self.agents), key=str)
@@ -270,7 +272,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             raise InvalidActionError(f"action for {agent!r} has dtype {array.dtype}, expected a float dtype (float32)")
         if array.shape != space.shape:
             raise InvalidActionError(f"action for {agent!r} has shape {array.shape}, expected {space.shape}")
-        if not np.isfinite(array).all():
+        if not np.logical_and.reduce(np.isfinite(array), axis=None):  # ndarray.all() has a Python wrapper
             bad = np.flatnonzero(~np.isfinite(array)).tolist()
             raise InvalidActionError(
                 f"action for {agent!r} has non-finite values at indices {bad}, expected finite values in "

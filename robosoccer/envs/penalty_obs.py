@@ -154,10 +154,10 @@ def observe(
     rpy = own.rpy
     yaw = rpy[2]
     c, s = math.cos(yaw), math.sin(yaw)
-    tx, ty, tz = own.position.tolist()
+    tx, ty, tz = own.position
     bx, by, bz = sensed.ball_position
     vx, vy, vz = sensed.ball_velocity
-    ox, oy, _ = opp.position.tolist()
+    ox, oy, _ = opp.position
     opp_yaw = opp.rpy[2]
     left, right = robot.foot_contacts()
     # the gyro: the world angular velocity in torso axes, rotation.T @ omega on floats
@@ -203,7 +203,7 @@ def put_perceived_ball(scene: PenaltyScene, sensed: Sensed, observation: np.ndar
     (``robosoccer.perception.keeper_view.BallEstimate``): the last sighting and the two-sample velocity,
     in the keeper's heading frame, the ball on the ground."""
     keeper = sensed.torso["keeper_0"]
-    tx, ty, _ = keeper.position.tolist()
+    tx, ty, _ = keeper.position
     yaw = keeper.rpy[2]
     c, s = math.cos(yaw), math.sin(yaw)
     (bx, by), (vx, vy) = estimate.position_xy, estimate.velocity_xy

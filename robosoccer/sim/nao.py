@@ -179,7 +179,7 @@ class TorsoState:
     env's sensors need after a control step, so each robot is read twice per step instead of about nine times."""
 
     com_position: tuple[float, float, float]  # the base link's centre of mass, as PyBullet holds it (m)
-    position: np.ndarray  # the torso frame's origin, world (m)
+    position: tuple[float, float, float]  # the torso frame's origin, world (m)
     quaternion: tuple[float, float, float, float]  # the torso frame's orientation (x, y, z, w)
     rotation: tuple[float, ...]  # that orientation as a row-major 3x3 matrix (torso axes to world)
     linear_velocity: tuple[float, float, float]  # of the torso frame's origin, world (m/s)
@@ -366,7 +366,7 @@ class Nao:
         q = np.asarray(targets_rad, dtype=np.float64)
         if q.shape != (NUM_ACTUATED,):
             raise ValueError(f"targets_rad has shape {q.shape}, expected ({NUM_ACTUATED},)")
-        if not np.isfinite(q).all():
+        if not np.logical_and.reduce(np.isfinite(q)):  # ndarray.all() goes through a Python wrapper
             raise ValueError(f"targets_rad must be finite, got {q}")
         q = np.minimum(np.maximum(q, ACTUATED_LOWER_RAD), ACTUATED_UPPER_RAD)  # np.clip, without its wrapper's cost
         targets = [*q.tolist(), float(q[self._coupled_source])]
@@ -427,7 +427,7 @@ class Nao:
         pos, orn = self.client.multiplyTransforms(com_pos, com_orn, *self._com_to_torso)
         orn = tuple(orn)
         com_rotation = self.client.getMatrixFromQuaternion(com_orn)
-        return TorsoState(com_pos, np.array(pos), orn, self.client.getMatrixFromQuaternion(orn),
+        return TorsoState(com_pos, tuple(pos), orn, self.client.getMatrixFromQuaternion(orn),
                           self._torso_origin_velocity(v_com, omega, com_rotation), omega,
                           self.client.getEulerFromQuaternion(orn))
 
