@@ -192,9 +192,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             targets[STRIKER] = STAND_POSE_ARRAY  # the striker stands aside; its action was only checked
         for agent, target in targets.items():
             self.scene.robots[agent].set_targets(target)
-        outcome = self._simulate_control_step()
+        outcome, ball_now = self._simulate_control_step()
         self.cycles += 1
-        sensed = penalty_obs.sense(self.scene)  # the world read once; all below use it
+        sensed = penalty_obs.sense(self.scene, ball_now)  # the world read once; all below use it
         self.abort_reason = self._physics_fault(sensed)
         if self.abort_reason is not None:
             outcome = ABORTED
@@ -237,17 +237,20 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             return f"the ball moved faster than {FAULT_SPEED_MPS:g} m/s"
         return None
 
-    def _simulate_control_step(self) -> str | None:
+    def _simulate_control_step(self) -> tuple[str | None, tuple]:
+        """The physics steps of one control step, the referee watching each; the outcome if one was decided,
+        and the ball's position and velocity as last read (the world as it is now)."""
         scene, referee, ball = self.scene, self.referee, self.scene.ball
         for _ in range(self.substeps):
             scene.step()
-            vx, vy, vz = ball.velocity_tuple()
+            position, velocity = ball.position_tuple(), ball.velocity_tuple()
+            vx, vy, vz = velocity
             outcome = referee.check(
-                scene.time_s, ball.position_tuple(), math.sqrt(vx * vx + vy * vy + vz * vz), ball.touched_by(KEEPER)
+                scene.time_s, position, math.sqrt(vx * vx + vy * vy + vz * vz), ball.touched_by(KEEPER)
             )
             if outcome is not None:
-                return outcome
-        return None
+                break
+        return outcome, (position, velocity)
 
     def _check_agents(self, actions: dict[str, Any]) -> None:
         if isinstance(actions, dict) and actions.keys() == set(self.agents):

@@ -137,11 +137,17 @@ class Sensed:
     ball_position: tuple[float, float, float]  # field frame (m)
     ball_velocity: tuple[float, float, float]  # field frame (m/s)
     torso: dict[str, TorsoState]
+    feet_on_ground: dict[str, tuple[bool, bool]]  # each robot's left and right foot
 
 
-def sense(scene: PenaltyScene) -> Sensed:
-    return Sensed(scene.ball.position_tuple(), scene.ball.velocity_tuple(),
-                  {name: robot.torso_state() for name, robot in scene.robots.items()})
+def sense(scene: PenaltyScene, ball: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None,
+          ) -> Sensed:
+    """``ball``: its position and velocity when the caller has just read them (after the last physics step)."""
+    position, velocity = ball or (scene.ball.position_tuple(), scene.ball.velocity_tuple())
+    # one contact query for both robots' feet: every (body, link) that touches the ground
+    touching = {(c[2], c[4]) for c in scene.client.getContactPoints(bodyA=scene.field.ground_id)}
+    return Sensed(position, velocity, {name: robot.torso_state() for name, robot in scene.robots.items()},
+                  {name: robot.feet_among(touching) for name, robot in scene.robots.items()})
 
 
 def observe(
@@ -159,7 +165,7 @@ def observe(
     vx, vy, vz = sensed.ball_velocity
     ox, oy, _ = opp.position
     opp_yaw = opp.rpy[2]
-    left, right = robot.foot_contacts()
+    left, right = sensed.feet_on_ground[agent]
     # the gyro: the world angular velocity in torso axes, rotation.T @ omega on floats
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = own.rotation
     w0, w1, w2 = own.angular_velocity

@@ -498,8 +498,11 @@ class Nao:
 
     def foot_contacts(self) -> tuple[bool, bool]:
         """Whether the left and the right foot touch the ground (contacts of the last physics step)."""
-        links = {c[3] for c in self._ground_contacts()}
-        return self._foot_indices[0] in links, self._foot_indices[1] in links
+        return self.feet_among({(self.body_id, c[3]) for c in self._ground_contacts()})
+
+    def feet_among(self, touching: set[tuple[int, int]]) -> tuple[bool, bool]:
+        """Whether the left and the right foot are among ``touching``, (body id, link index) pairs."""
+        return (self.body_id, self._foot_indices[0]) in touching, (self.body_id, self._foot_indices[1]) in touching
 
     def centre_of_mass(self) -> np.ndarray:
         """World position (m) of the whole robot's centre of mass."""
