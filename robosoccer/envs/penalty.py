@@ -100,6 +100,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
                 STRIKER: skill_mode.striker_action_space(),
                 KEEPER: skill_mode.keeper_action_space(),
             }
+        # the Box actions' bounds as float64, the dtype actions are clipped in (no mixed-dtype ufunc calls)
+        self._box_bounds = {agent: (space.low.astype(np.float64), space.high.astype(np.float64))
+                            for agent, space in self._action_spaces.items() if isinstance(space, spaces.Box)}
         self.state_space = penalty_obs.state_space()
         self._build_world()
         self.sample_every = config.control_hz // config.perception.sample_hz
@@ -281,7 +284,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
                 f"action for {agent!r} has non-finite values at indices {bad}, expected finite values in "
                 f"[{space.low.min():g}, {space.high.max():g}]"
             )
-        return np.minimum(np.maximum(array.astype(np.float64), space.low), space.high)  # np.clip: finite here
+        low, high = self._box_bounds[agent]
+        return np.minimum(np.maximum(array.astype(np.float64), low), high)  # np.clip, without its wrapper
 
     def _joint_targets(self, agent: str, action: Any) -> np.ndarray:
         return clipped_action_to_pose(self._float_array(agent, action))  # checked and clipped to [-1, 1]
