@@ -240,7 +240,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             return f"the ball moved faster than {FAULT_SPEED_MPS:g} m/s"
         return None
 
-    def _simulate_control_step(self) -> tuple[str | None, tuple]:
+    def _simulate_control_step(self) -> tuple[str | None, penalty_obs.BallReading]:
         """The physics steps of one control step, the referee watching each; the outcome if one was decided,
         and the ball's position and velocity as last read (the world as it is now)."""
         scene, referee, ball = self.scene, self.referee, self.scene.ball

@@ -140,9 +140,11 @@ class Sensed:
     feet_on_ground: dict[str, tuple[bool, bool]]  # each robot's left and right foot
 
 
-def sense(scene: PenaltyScene, ball: tuple[tuple[float, float, float], tuple[float, float, float]] | None = None,
-          ) -> Sensed:
-    """``ball``: its position and velocity when the caller has just read them (after the last physics step)."""
+BallReading = tuple[tuple[float, float, float], tuple[float, float, float]]  # position (m), velocity (m/s)
+
+
+def sense(scene: PenaltyScene, ball: BallReading | None = None) -> Sensed:
+    """``ball``: the ball as the caller read it after the last physics step, if it did."""
     position, velocity = ball or (scene.ball.position_tuple(), scene.ball.velocity_tuple())
     # one contact query for both robots' feet: every (body, link) that touches the ground
     touching = {(c[2], c[4]) for c in scene.client.getContactPoints(bodyA=scene.field.ground_id)}

@@ -132,8 +132,7 @@ RESET_SOLE_CLEARANCE_M = 0.0005
 TORSO_LINK = "torso"
 FOOT_LINKS = ("l_foot", "r_foot")
 ACCENT_LINKS = ("l_shoulder", "r_shoulder", "l_ankle", "r_ankle", "neck")
-GRAVITY_WORLD_MPS2 = np.array([0.0, 0.0, -9.81])
-_GRAVITY_WORLD_MPS2 = tuple(GRAVITY_WORLD_MPS2.tolist())
+GRAVITY_WORLD_MPS2 = (0.0, 0.0, -9.81)
 
 
 def action_to_pose(action: Any) -> np.ndarray:
@@ -479,7 +478,7 @@ class Nao:
             raise ValueError(f"dt must be > 0 s, got {dt}")
         state = state or self.torso_state()
         velocity = state.linear_velocity
-        g0, g1, g2 = _GRAVITY_WORLD_MPS2
+        g0, g1, g2 = GRAVITY_WORLD_MPS2
         # a - g on floats (numpy's per-call cost is most of the work for 3-vectors)
         if self._prev_velocity is None:
             a0, a1, a2 = 0.0 - g0, 0.0 - g1, 0.0 - g2
