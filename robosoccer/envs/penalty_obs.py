@@ -131,8 +131,9 @@ def _wrap(angle_rad: float) -> float:
 
 @dataclass(frozen=True, slots=True)
 class Sensed:
-    """What one control step's sensing reads of the world, once: the ball and each robot's torso. The
-    observations, the accelerometers, the infos and the fault check all use it, so none reads again."""
+    """What one control step's sensing reads of the world, once: the ball, each robot's torso and which
+    of its feet touch the ground. The observations, the accelerometers, the infos and the fault check
+    all use it, so none reads again."""
 
     ball_position: tuple[float, float, float]  # field frame (m)
     ball_velocity: tuple[float, float, float]  # field frame (m/s)
