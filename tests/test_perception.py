@@ -76,13 +76,21 @@ def keeper_camera():
 
     scene = PenaltyScene()
     scene.reset((-3.2, 0.0), {"striker_0": StartPose(-2.0, 1.5, math.pi), "keeper_0": StartPose(-4.4, 0.0, 0.0)})
-    yield scene, HeadCamera(scene.client, scene.robots["keeper_0"])
+    camera = HeadCamera(scene.client, scene.robots["keeper_0"])
+    yield scene, camera
     scene.close()
 
 
+@pytest.fixture
+def fresh_camera(keeper_camera):
+    """The shared camera as at an episode's start (it remembers which camera saw the ball last)."""
+    keeper_camera[1].reset()
+    return keeper_camera
+
+
 @pytest.mark.parametrize("ball_xy", [(-3.2, 0.0), (-3.9, 0.3), (-4.1, -0.2), (-2.4, 0.5)])
-def test_camera_sees_the_ball_where_it_is(keeper_camera, ball_xy):
-    scene, camera = keeper_camera
+def test_camera_sees_the_ball_where_it_is(fresh_camera, ball_xy):
+    scene, camera = fresh_camera
     scene.ball.reset((*ball_xy, 0.05))
     seen = camera.sight(0.0)
     true_distance = math.hypot(ball_xy[0] + 4.4, ball_xy[1])
@@ -92,8 +100,8 @@ def test_camera_sees_the_ball_where_it_is(keeper_camera, ball_xy):
     assert math.degrees(abs(seen.angle_rad - true_bearing)) < 3.0
 
 
-def test_camera_does_not_see_a_ball_behind_the_keeper(keeper_camera):
-    scene, camera = keeper_camera
+def test_camera_does_not_see_a_ball_behind_the_keeper(fresh_camera):
+    scene, camera = fresh_camera
     scene.ball.reset((-4.7, 0.0, 0.05))
     assert camera.sight(0.0) is None
 
@@ -109,8 +117,45 @@ def test_a_ball_cut_by_the_image_edge_is_flagged():
     assert not find_ball(image).on_border
 
 
-def test_camera_sees_a_near_ball_with_the_bottom_camera_not_a_cut_blob(keeper_camera):
-    scene, camera = keeper_camera
+def test_camera_sees_a_near_ball_with_the_bottom_camera_not_a_cut_blob(fresh_camera):
+    scene, camera = fresh_camera
     scene.ball.reset((-3.45, 0.05, 0.05))  # about 0.95 m: cut off at the top camera's lower edge
     seen = camera.sight(0.0)
     assert seen is not None and seen.distance_m == pytest.approx(0.95, rel=0.15)
+
+
+def test_the_camera_that_last_saw_the_whole_ball_is_tried_first(fresh_camera, monkeypatch):
+    scene, camera = fresh_camera
+    rendered = []
+    render = camera.render
+    monkeypatch.setattr(camera, "render", lambda mount: rendered.append(mount.name) or render(mount))
+    scene.ball.reset((-3.45, 0.05, 0.05))  # whole only in the bottom image
+    near = [camera.sight(0.0), camera.sight(0.1)]
+    assert rendered == ["top", "bottom", "bottom"]
+    assert (near[1].distance_m, near[1].angle_rad) == (near[0].distance_m, near[0].angle_rad)
+    rendered.clear()
+    scene.ball.reset((-2.4, 0.5, 0.05))  # 2 m away: whole only in the top image
+    far = [camera.sight(0.2), camera.sight(0.3)]
+    assert rendered == ["bottom", "top", "top"]
+    assert far[0] is not None and (far[1].distance_m, far[1].angle_rad) == (far[0].distance_m, far[0].angle_rad)
+    scene.ball.reset((-3.45, 0.05, 0.05))
+    camera.sight(0.4)
+    rendered.clear()
+    camera.reset()  # a new episode starts with the top camera again
+    camera.sight(0.5)
+    assert rendered == ["top", "bottom"]
+
+
+def test_keeper_perception_reset_resets_the_camera_order(keeper_camera):
+    from robosoccer.config import PerceptionConfig
+    from robosoccer.perception.camera import CAMERA_BOTTOM, CAMERA_TOP
+    from robosoccer.perception.keeper_view import KeeperPerception
+
+    scene, _ = keeper_camera
+    perception = KeeperPerception(PerceptionConfig(mode="camera"), scene.client, scene.robots["keeper_0"],
+                                  scene.ball.body_id)
+    scene.ball.reset((-3.45, 0.05, 0.05))
+    perception.sample(0.0, np.random.default_rng(0))
+    assert perception.camera._first is CAMERA_BOTTOM
+    perception.reset()
+    assert perception.camera._first is CAMERA_TOP

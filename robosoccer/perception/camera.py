@@ -4,8 +4,9 @@ blob, its distance and bearing from the blob by the pinhole model.
 Cameras (NAO H25 V5 documentation, "Video camera"): the top camera 58.71 mm in front of and 63.64 mm
 above the HeadPitch axis, looking 1.2 degrees down; the bottom camera 50.71 mm in front and 17.74 mm
 above, looking 39.7 degrees down; each 60.97 x 47.64 degrees field of view. We render at a low
-resolution (160 x 120 by default) with PyBullet's TinyRenderer. The top camera is tried first, the
-bottom one when the ball is not in the top image (a ball close to the feet).
+resolution (160 x 120 by default) with PyBullet's TinyRenderer. The camera that last saw the whole
+ball is tried first (the top one at the start of an episode), the other when the ball is not whole in
+its image (see ``HeadCamera.sight``).
 
 Distance: a ball of diameter D that spans d pixels lies at range f D / d along its ray (a ball cut by the
 image edge: where the ray meets the plane of the ball's centre, see ``sight``), with the focal
@@ -87,6 +88,7 @@ class HeadCamera:
         self._projection = client.computeProjectionMatrixFOV(
             fov=VFOV_DEG, aspect=width_px / height_px, nearVal=0.02, farVal=12.0
         )
+        self._first = CAMERA_TOP  # the camera tried first: the one that last saw the whole ball
 
     def _pose(self, mount: CameraMount) -> tuple[np.ndarray, np.ndarray]:
         """World position of the camera and its rotation (columns: forward, left, up)."""
@@ -109,21 +111,38 @@ class HeadCamera:
         )[2]
         return np.asarray(rgba, dtype=np.uint8).reshape(self.height_px, self.width_px, 4)[:, :, :3]
 
+    def reset(self) -> None:
+        """A new episode: the top camera is tried first again."""
+        self._first = CAMERA_TOP
+
     def sight(self, time_s: float) -> Sighting | None:
-        """The ball as the top (else the bottom) camera sees it, or None when neither does.
+        """The ball as the cameras see it: a whole ball in either image, else the larger cut one, else None.
+
+        The camera that last saw the whole ball is tried first and the other only when it does not see
+        the whole ball now, as a robot's vision looks where the ball was: a ball near the keeper's feet
+        is cut off at the top image's lower edge, so trying the top camera first would render two
+        frames for every sighting. The two images overlap in a narrow band; a ball whole in both is
+        taken from the camera tried first.
 
         A whole blob's size gives the distance (pinhole model); a ball cut by the image's edge has a
         blob smaller than the ball, so then the ray through the blob's centre is met with the plane
         the ball's centre moves in (a ball on the ground), as SPL robots do for near balls.
         """
-        cut: tuple[CameraMount, Blob] | None = None
-        for mount in (CAMERA_TOP, CAMERA_BOTTOM):
+        first = self._first
+        cuts: dict[str, tuple[CameraMount, Blob]] = {}
+        for mount in (first, CAMERA_BOTTOM if first is CAMERA_TOP else CAMERA_TOP):
             blob = find_ball(self.render(mount))
             if blob is not None and not blob.on_border:
+                self._first = mount
                 return self._to_sighting(time_s, mount, blob)
-            if blob is not None and (cut is None or blob.area_px > cut[1].area_px):
-                cut = (mount, blob)
-        return None if cut is None else self._to_sighting(time_s, *cut)
+            if blob is not None:
+                cuts[mount.name] = (mount, blob)
+        if not cuts:
+            return None
+        # the larger cut blob, the top one on a tie (whichever camera was tried first)
+        cut = max((cuts[m.name] for m in (CAMERA_TOP, CAMERA_BOTTOM) if m.name in cuts),
+                  key=lambda mount_blob: mount_blob[1].area_px)
+        return self._to_sighting(time_s, *cut)
 
     def _to_sighting(self, time_s: float, mount: CameraMount, blob: Blob) -> Sighting | None:
         position, rotation = self._pose(mount)

@@ -93,6 +93,8 @@ class KeeperPerception:
     def reset(self) -> None:
         self.history = []
         self.last_sample_seen = False
+        if self.camera is not None:
+            self.camera.reset()
 
     def _keeper_pose(self, keeper: TorsoState | None) -> tuple[np.ndarray, float]:
         if keeper:
