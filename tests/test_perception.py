@@ -127,8 +127,8 @@ def test_camera_sees_a_near_ball_with_the_bottom_camera_not_a_cut_blob(fresh_cam
 def test_the_camera_that_last_saw_the_whole_ball_is_tried_first(fresh_camera, monkeypatch):
     scene, camera = fresh_camera
     rendered = []
-    render = camera.render
-    monkeypatch.setattr(camera, "render", lambda mount: rendered.append(mount.name) or render(mount))
+    look = camera.look
+    monkeypatch.setattr(camera, "look", lambda mount: rendered.append(mount.name) or look(mount))
     scene.ball.reset((-3.45, 0.05, 0.05))  # whole only in the bottom image
     near = [camera.sight(0.0), camera.sight(0.1)]
     assert rendered == ["top", "bottom", "bottom"]
@@ -157,5 +157,75 @@ def test_keeper_perception_reset_resets_the_camera_order(keeper_camera):
     scene.ball.reset((-3.45, 0.05, 0.05))
     perception.sample(0.0, np.random.default_rng(0))
     assert perception.camera._first is CAMERA_BOTTOM
+    assert perception.camera._windows
     perception.reset()
-    assert perception.camera._first is CAMERA_TOP
+    assert perception.camera._first is CAMERA_TOP and not perception.camera._windows
+
+
+@pytest.mark.parametrize("mount_name", ["top", "bottom"])
+def test_a_window_renders_the_same_pixels_as_the_whole_image(fresh_camera, mount_name):
+    from robosoccer.perception.camera import CAMERA_BOTTOM, CAMERA_TOP, Window
+
+    scene, camera = fresh_camera
+    mount = CAMERA_TOP if mount_name == "top" else CAMERA_BOTTOM
+    scene.ball.reset((-3.6, 0.1, 0.05))
+    whole = camera.render(mount)
+    for window in (Window(40, 30, 48, 48), Window(0, 0, 160, 120), Window(100, 70, 60, 50), Window(13, 57, 37, 29)):
+        part = camera.render(mount, window)
+        crop = whole[window.row:window.row + window.height, window.column:window.column + window.width]
+        assert part.shape == crop.shape and np.array_equal(part, crop)
+
+
+def test_looking_finds_the_blob_the_whole_image_shows(keeper_camera, monkeypatch):
+    """Windows and views without the ball are shortcuts: each look gives what the whole image gives."""
+    from robosoccer.perception.camera import CAMERA_BOTTOM, CAMERA_TOP
+
+    scene, _ = keeper_camera
+    camera = HeadCamera(scene.client, scene.robots["keeper_0"], ball_body_id=scene.ball.body_id)
+    renders = {"window": 0, "whole": 0}
+    render = camera._render
+    monkeypatch.setattr(camera, "_render", lambda pose, window: renders.__setitem__(
+        "window" if window else "whole", renders["window" if window else "whole"] + 1) or render(pose, window))
+    rng = np.random.default_rng(7)
+    skipped = seen = 0
+    # a ball rolling about in front of, beside and behind the keeper (at x = -4.4, facing +x)
+    x, y = -3.0, 0.0
+    for _ in range(60):
+        x, y = float(np.clip(x + rng.normal(0, 0.1), -5.2, -1.5)), float(np.clip(y + rng.normal(0, 0.1), -2.0, 2.0))
+        scene.ball.reset((x, y, 0.05))
+        for mount in (CAMERA_TOP, CAMERA_BOTTOM):
+            before = dict(renders)
+            blob = camera.look(mount)
+            skipped += renders == before
+            assert blob == find_ball(camera.render(mount))
+            seen += blob is not None
+    assert renders["window"] >= 13 and skipped >= 40 and seen >= 15  # every path was taken (26, 88, 30 as written)
+
+
+def test_a_blob_on_an_inner_edge_of_its_window_may_go_on_beyond_it(keeper_camera):
+    from robosoccer.perception.camera import Blob, Window
+
+    camera = keeper_camera[1]
+    window = Window(40, 30, 48, 48)  # columns 40..87, rows 30..77 of the 160 x 120 image
+    for box in ((41, 60, 35, 50), (50, 86, 31, 76)):
+        assert camera._inside(Blob((0.0, 0.0), 9, False, box), window)
+    for box in ((40, 60, 35, 50), (50, 87, 35, 50), (50, 60, 30, 50), (50, 60, 35, 77)):
+        assert not camera._inside(Blob((0.0, 0.0), 9, False, box), window)
+    corner = Window(0, 0, 30, 20)  # its left and top edges are the image's: the image has nothing beyond
+    assert camera._inside(Blob((0.0, 0.0), 9, True, (0, 10, 0, 10)), corner)
+    assert not camera._inside(Blob((0.0, 0.0), 9, False, (5, 29, 5, 10)), corner)
+
+
+def test_a_ball_leaving_its_window_is_found_in_the_whole_image(keeper_camera):
+    from robosoccer.perception.camera import CAMERA_BOTTOM
+
+    scene, _ = keeper_camera
+    camera = HeadCamera(scene.client, scene.robots["keeper_0"], ball_body_id=scene.ball.body_id)
+    start = np.array([-3.7, 0.0])  # in the middle of the bottom image
+    for direction in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+        for offset_m in np.linspace(0.02, 0.3, 12):
+            camera.reset()
+            scene.ball.reset((*start, 0.05))
+            assert camera.look(CAMERA_BOTTOM) is not None  # the window is now around the ball
+            scene.ball.reset((*(start + offset_m * np.array(direction)), 0.05))
+            assert camera.look(CAMERA_BOTTOM) == find_ball(camera.render(CAMERA_BOTTOM))

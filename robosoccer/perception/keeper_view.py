@@ -86,7 +86,7 @@ class KeeperPerception:
         if settings.mode == "camera":
             from robosoccer.perception.camera import HeadCamera  # renders: only loaded when asked for
 
-            self.camera = HeadCamera(client, robot, settings.camera.width_px, settings.camera.height_px)
+            self.camera = HeadCamera(client, robot, settings.camera.width_px, settings.camera.height_px, ball_body_id)
         self.history: list[Seen] = []
         self.last_sample_seen = False
 
