@@ -11,7 +11,9 @@ thread), except the worker scaling, which runs the same evaluation duels in 1 an
   tracking, perception, observations).
 - A whole duel's real-time factor: simulated seconds per wall second, policies and all.
 - Resets per second and resident memory after 1 and after N resets.
-- The keeper's head camera: frames per second of render + blob detection (both cameras, as a sighting).
+- The keeper's head camera: whole frames per second of render + blob detection (top and bottom in
+  turn), and sightings per second as the keeper's perception takes them (the ball still at the mark,
+  so each is one render of the window around it).
 - The kick env: episodes per second with random actions, and the wall time of a kick training run.
 - Evaluation duels per second with 1 and with 2 worker processes.
 """
@@ -183,18 +185,23 @@ def resets(n: int) -> dict[str, float]:
 
 
 def camera_fps(frames: int) -> dict[str, float]:
-    from robosoccer.perception.camera import HeadCamera
+    from robosoccer.perception.camera import CAMERA_BOTTOM, CAMERA_TOP, HeadCamera, find_ball
 
     env = _env("skill", "camera")
     env.reset(seed=0)
-    camera = HeadCamera(env.scene.client, env.scene.robots[KEEPER], env.config.perception.camera.width_px,
-                        env.config.perception.camera.height_px)
+    settings = env.config.perception.camera
+    camera = HeadCamera(env.scene.client, env.scene.robots[KEEPER], settings.width_px, settings.height_px)
+    started = time.perf_counter()
+    for k in range(frames):
+        find_ball(camera.render(CAMERA_TOP if k % 2 == 0 else CAMERA_BOTTOM))
+    frame_s = time.perf_counter() - started
+    camera = env.perception.camera  # as the env made it: it knows the ball, it keeps windows
     started = time.perf_counter()
     for k in range(frames):
         camera.sight(k / 30.0)
-    elapsed = time.perf_counter() - started
+    sighting_s = time.perf_counter() - started
     env.close()
-    return {"sightings_per_s": frames / elapsed}
+    return {"frames_per_s": frames / frame_s, "sightings_per_s": frames / sighting_s}
 
 
 def kick_env_episodes(episodes: int) -> dict[str, float]:
@@ -330,7 +337,8 @@ def table(f: dict[str, Any]) -> str:
     r = f["resets"]
     lines += ["", f"resets: {r['reset_ms']:.2f} ms each; resident memory {r['rss_mb_after_1']:.1f} MB after 1, "
               f"{r['rss_mb_after_n']:.1f} MB after all ({r['reset_memory_growth_mb']:+.1f} MB)",
-              f"head camera: {f['camera']['sightings_per_s']:.1f} sightings/s (render both cameras + find the ball)",
+              f"head camera: {f['camera']['frames_per_s']:.1f} whole frames/s (render + find the ball); "
+              f"{f['camera']['sightings_per_s']:.1f} sightings/s of the keeper's perception (the ball at the mark)",
               f"kick env: {f['kick_env']['episodes_per_s']:.2f} random episodes/s; kick training "
               f"{f['kick_training']['episodes']} episodes in {f['kick_training']['wall_s']:.1f} s",
               f"evaluation duels: {f['workers']['duels_per_s_1_worker']:.2f}/s with 1 worker, "

@@ -15,6 +15,7 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
     for duel in ("duel_joint_truth", "duel_skill_truth", "duel_skill_noisy", "duel_skill_camera"):
         assert figures[duel]["real_time_factor"] > 0
     assert figures["resets"]["reset_ms"] > 0 and figures["camera"]["sightings_per_s"] > 0
+    assert figures["camera"]["frames_per_s"] > 0
     assert figures["workers"]["duels_per_s_2_workers"] > 0
     assert set(figures["targets"]) == {"joint_env_over_bare", "skill_env_over_bare", "skill_truth_real_time_factor",
                                        "skill_camera_real_time_factor", "reset_ms", "reset_memory_growth_mb",
