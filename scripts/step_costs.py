@@ -3,13 +3,16 @@
     python scripts/step_costs.py                      # joint mode, random actions, 2000 control steps
     python scripts/step_costs.py --mode skill --steps 1000
     python scripts/step_costs.py --bullet             # also Bullet's own profile of 200 physics steps
+    python scripts/step_costs.py --camera 4           # where camera duels' render time goes
 
 The env's stages are timed by wrapping its methods (the wrapping adds about a microsecond per call);
 "physics" is `stepSimulation`, the rest is the env's overhead that `robosoccer bench` compares with bare
 physics. Figures are microseconds per control step, measured in the running loop (caches as cold as
 the physics leaves them: two to three times what the same call costs in a tight timeit loop).
 `--bullet` records PyBullet's profile timings (STATE_LOGGING_PROFILE_TIMINGS) and sums them by phase:
-the constraint solver's set-up and iterations, collision detection, AABB updates.
+the constraint solver's set-up and iterations, collision detection, AABB updates. `--camera N` plays N
+skill duels with camera perception and counts the keeper's looks: views skipped (the ball out of them),
+windows rendered, whole images rendered, and their time.
 """
 
 from __future__ import annotations
@@ -86,6 +89,43 @@ def env_stage_costs(mode: str, source: str, steps: int) -> tuple[float, dict[str
     return 1e6 * whole / steps, costs
 
 
+def camera_costs(duels: int) -> dict[str, float]:
+    """Skill duels with camera perception: their real-time factor and what the keeper's camera rendered."""
+    from robosoccer.bench import _env, _policies
+    from robosoccer.match import play_duels
+
+    env = _env("skill", "camera", max_cycles=900)
+    camera = env.perception.camera
+    counts: collections.Counter = collections.Counter()
+    render, out_of_view = camera._render, camera._ball_out_of_view
+
+    def timed_render(pose, window):
+        started = time.perf_counter()
+        try:
+            return render(pose, window)
+        finally:
+            kind = "window" if window is not None else "whole"
+            counts[f"{kind} renders"] += 1
+            counts[f"{kind} render s"] += time.perf_counter() - started
+
+    def counted_out_of_view(pose):
+        counts["looks"] += 1
+        skipped = out_of_view(pose)
+        counts["views skipped (no ball in them)"] += skipped
+        return skipped
+
+    camera._render, camera._ball_out_of_view = timed_render, counted_out_of_view
+    striker, keeper = _policies(env, "skill", "scripted")
+    started = time.perf_counter()
+    try:
+        result = play_duels(env, striker, keeper, duels, seed=0)
+    finally:
+        env.close()
+    wall_s = time.perf_counter() - started
+    simulated_s = sum(d.cycles for d in result.duels) / env.config.control_hz
+    return {"real_time_factor": simulated_s / wall_s, "wall_s": wall_s, **counts}
+
+
 def bullet_phase_costs(physics_steps: int = 200) -> dict[str, float]:
     """Bullet's profile of ``physics_steps`` steps of the penalty scene (after a few random joint-mode
     control steps): microseconds per physics step by phase, inclusive of the phases inside it."""
@@ -134,9 +174,20 @@ def main(argv: list[str] | None = None) -> int:
                         help="joint mode's actions (skill mode plays the scripted policies)")
     parser.add_argument("--steps", type=int, default=2000, help="control steps to time (default 2000)")
     parser.add_argument("--bullet", action="store_true", help="also Bullet's own profile of 200 physics steps")
+    parser.add_argument("--camera", type=int, metavar="N",
+                        help="only this: N skill duels with camera perception, what the keeper's camera rendered")
     args = parser.parse_args(argv)
     if args.steps < 1:
         parser.error("--steps must be at least 1")
+    if args.camera is not None:
+        if args.camera < 1:
+            parser.error("--camera needs at least 1 duel")
+        figures = camera_costs(args.camera)
+        print(f"{args.camera} camera duels: {figures.pop('real_time_factor'):.2f}x real time, "
+              f"{figures.pop('wall_s'):.1f} s")
+        for name, value in figures.items():
+            print(f"  {name:34s} {value:8.2f}" if name.endswith(" s") else f"  {name:34s} {value:8d}")
+        return 0
     whole, costs = env_stage_costs(args.mode, "scripted" if args.mode == "skill" else args.source, args.steps)
     physics = costs.get("physics", 0.0)
     print(f"{args.mode} mode: {whole:.0f} us per control step, {physics:.0f} of them in stepSimulation, "

@@ -39,3 +39,10 @@ def test_step_costs_split_a_control_step_into_its_stages_and_bullets_phases():
         assert costs["physics"] > 0.5 * whole  # the physics step is most of a control step, in either mode
     phases = step_costs.bullet_phase_costs(20)
     assert phases["internalSingleStepSimulation"] >= phases["solveGroup"] > 0  # the solver inside the step
+    camera = step_costs.camera_costs(1)
+    assert camera["real_time_factor"] > 0 and camera["looks"] > 0
+    # a duel from the penalty mark: the keeper mostly renders the window around the ball, and some
+    # views do not have the ball in them (after the shot, or the top camera while it lies at the feet)
+    skipped = camera["views skipped (no ball in them)"]
+    assert camera["window renders"] > 0 and 0 < skipped < camera["looks"]
+    assert camera["window renders"] + camera["whole renders"] + skipped >= camera["looks"]
