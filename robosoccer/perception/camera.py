@@ -161,8 +161,9 @@ class HeadCamera:
         forward, left, up = rotation.T @ (np.asarray(ball) - position)
         sin_h, cos_h, sin_v, cos_v = self._view_edges
         margin = BALL_DIAMETER_M / 2 + VIEW_MARGIN_M
-        # signed distances beyond the near, far, right, left, bottom and top planes
-        beyond = (NEAR_M - forward, forward - FAR_M, -forward * sin_h - left * cos_h, -forward * sin_h + left * cos_h,
+        # signed distances beyond the near, right, left, bottom and top planes (not the far one: the
+        # pitch's far corner is nearer than it, and we need not rely on how the renderer clips there)
+        beyond = (NEAR_M - forward, -forward * sin_h - left * cos_h, -forward * sin_h + left * cos_h,
                   -forward * sin_v - up * cos_v, -forward * sin_v + up * cos_v)
         return max(beyond) > margin
 
