@@ -246,19 +246,18 @@ class HeadCamera:
         the ball's centre moves in (a ball on the ground), as SPL robots do for near balls.
         """
         first = self._first
-        cuts: dict[str, tuple[CameraMount, Blob]] = {}
+        cuts: list[tuple[CameraMount, Blob]] = []
         for mount in (first, CAMERA_BOTTOM if first is CAMERA_TOP else CAMERA_TOP):
             blob = self.look(mount)
             if blob is not None and not blob.on_border:
                 self._first = mount
                 return self._to_sighting(time_s, mount, blob)
             if blob is not None:
-                cuts[mount.name] = (mount, blob)
+                cuts.append((mount, blob))
         if not cuts:
             return None
-        # the larger cut blob, the top one on a tie (whichever camera was tried first)
-        cut = max((cuts[m.name] for m in (CAMERA_TOP, CAMERA_BOTTOM) if m.name in cuts),
-                  key=lambda mount_blob: mount_blob[1].area_px)
+        # the larger cut blob, the top camera's on a tie (whichever camera was tried first)
+        cut = max(cuts, key=lambda mount_blob: (mount_blob[1].area_px, mount_blob[0] is CAMERA_TOP))
         return self._to_sighting(time_s, *cut)
 
     def _to_sighting(self, time_s: float, mount: CameraMount, blob: Blob) -> Sighting | None:
