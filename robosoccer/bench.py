@@ -260,21 +260,41 @@ def _duels_in_this_process(first_seed: int, count: int) -> int:
 def worker_scaling(duels: int, chunk: int = 1) -> dict[str, float]:
     """Evaluation duels per second with 1 and 2 worker processes: the same duels in jobs of ``chunk``
     duels, handed to whichever worker is free (as the experiments do), so duels of unequal length
-    balance out. Timing starts once every worker has built its env and played a duel."""
-    import multiprocessing
+    balance out. Timing starts once every worker has built its env and played a duel.
 
-    rates = {}
+    The one-worker run brackets the two-worker one: its first half of the duels before, the other half
+    after, so the machine's drift over the minute weighs on both rates alike (run one after the other,
+    three runs of 40 duels gave 1.79x, 1.92x and 2.07x here; bracketed, 1.81x, 1.85x and 1.91x). The
+    two-worker run plays all the duels in one go: splitting it would idle a worker at the end of each
+    part."""
     firsts = list(range(0, duels, chunk))
-    for workers in (1, 2):
-        barrier = multiprocessing.Barrier(workers)
-        with ProcessPoolExecutor(max_workers=workers, initializer=_start_worker, initargs=(barrier,)) as pool:
-            list(pool.map(_wait_for_all_workers, range(workers)))
-            list(pool.map(_duels_in_this_process, [10_000] * workers, [1] * workers))  # caches warm, untimed
-            started = time.perf_counter()
-            done = sum(pool.map(_duels_in_this_process, firsts, [min(chunk, duels - f) for f in firsts]))
-            rates[workers] = done / (time.perf_counter() - started)
+    jobs = [(f, min(chunk, duels - f)) for f in firsts]
+    half = len(jobs) // 2
+    with _warm_pool(1) as one, _warm_pool(2) as two:
+        one_s = _timed_jobs(one, jobs[:half])
+        two_s = _timed_jobs(two, jobs)
+        one_s += _timed_jobs(one, jobs[half:])
+    rates = {1: duels / one_s, 2: duels / two_s}
     return {"duels_per_s_1_worker": rates[1], "duels_per_s_2_workers": rates[2],
             "two_worker_speedup": rates[2] / rates[1]}
+
+
+def _warm_pool(workers: int) -> ProcessPoolExecutor:
+    """A pool whose every worker has built its env and played one (untimed) duel."""
+    import multiprocessing
+
+    barrier = multiprocessing.Barrier(workers)
+    pool = ProcessPoolExecutor(max_workers=workers, initializer=_start_worker, initargs=(barrier,))
+    list(pool.map(_wait_for_all_workers, range(workers)))
+    list(pool.map(_duels_in_this_process, [10_000] * workers, [1] * workers))  # caches warm, untimed
+    return pool
+
+
+def _timed_jobs(pool: ProcessPoolExecutor, jobs: list[tuple[int, int]]) -> float:
+    """Wall seconds for the pool to play the jobs (first seed, duel count)."""
+    started = time.perf_counter()
+    list(pool.map(_duels_in_this_process, [f for f, _ in jobs], [n for _, n in jobs]))
+    return time.perf_counter() - started
 
 
 def run(quick: bool = False, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
