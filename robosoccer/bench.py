@@ -336,9 +336,16 @@ def _against_targets(f: dict[str, Any]) -> dict[str, dict[str, Any]]:
                 "two_worker_speedup": f["workers"]["two_worker_speedup"]}
     lower_is_better = {"joint_env_over_bare", "skill_env_over_bare", "reset_ms", "reset_memory_growth_mb",
                        "kick_training_400_s"}
+    # A quick run's samples are too small to judge by (2 training episodes make a 400-episode time of
+    # mostly set-up), so it gives the figures without a verdict: "met" is None.
     return {name: {"measured": value, "target": TARGETS[name],
-                   "met": bool(value <= TARGETS[name] if name in lower_is_better else value >= TARGETS[name])}
+                   "met": None if f["quick"] else
+                   bool(value <= TARGETS[name] if name in lower_is_better else value >= TARGETS[name])}
             for name, value in measured.items()}
+
+
+def _verdict(met: bool | None) -> str:
+    return {True: "met", False: "NOT met", None: "not judged (quick run)"}[met]
 
 
 def table(f: dict[str, Any]) -> str:
@@ -365,5 +372,5 @@ def table(f: dict[str, Any]) -> str:
               f"{f['workers']['duels_per_s_2_workers']:.2f}/s with 2 ({f['workers']['two_worker_speedup']:.2f}x)",
               "", "against the targets (issue 9):"]
     for name, t in f["targets"].items():
-        lines.append(f"  {name:<30} {t['measured']:>9.3f}  target {t['target']:<6g} {'met' if t['met'] else 'NOT met'}")
+        lines.append(f"  {name:<30} {t['measured']:>9.3f}  target {t['target']:<6g} {_verdict(t['met'])}")
     return "\n".join(lines)

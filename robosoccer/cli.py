@@ -112,7 +112,8 @@ def build_parser() -> argparse.ArgumentParser:
                     "perception, resets and memory, the head camera, the kick env and its training, and 1 vs 2 "
                     "worker processes; each against issue 9's targets. A full run takes a few minutes.")
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
-    bench.add_argument("--quick", action="store_true", help="tiny samples, seconds in all (noisy figures)")
+    bench.add_argument("--quick", action="store_true",
+                       help="tiny samples, seconds in all: noisy figures, not judged against the targets")
 
     replay = commands.add_parser(
         "replay", help="look at, check, export or watch a replay file",

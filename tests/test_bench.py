@@ -3,6 +3,7 @@ themselves go into notes and docs/performance.md; no timing is asserted here).""
 
 import json
 
+from robosoccer.bench import TARGETS, _against_targets, table
 from robosoccer.cli import main
 
 
@@ -20,7 +21,33 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
     assert set(figures["targets"]) == {"joint_env_over_bare", "skill_env_over_bare", "skill_truth_real_time_factor",
                                        "skill_camera_real_time_factor", "reset_ms", "reset_memory_growth_mb",
                                        "kick_training_400_s", "two_worker_speedup"}
-    assert all(isinstance(t["met"], bool) for t in figures["targets"].values())
+    assert all(t["met"] is None for t in figures["targets"].values())  # tiny samples: no verdict
+    assert table(figures).splitlines()[-1].endswith("not judged (quick run)")
+    # the same table from a full run's verdicts: each target's line says whether it was met
+    verdicts = _against_targets({**_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5), "quick": False})
+    lines = table({**figures, "targets": verdicts}).split("against the targets (issue 9):\n")[1].splitlines()
+    assert len(lines) == len(TARGETS) and all(line.endswith("NOT met") for line in lines)
+
+
+def _figures(over_bare, real_time, reset_ms, memory_mb, train_s, speedup):
+    """What ``_against_targets`` reads of a bench run."""
+    return {"quick": False, "joint_random": {"env_over_bare": over_bare},
+            "skill_scripted": {"env_over_bare": over_bare},
+            "duel_skill_truth": {"real_time_factor": real_time},
+            "duel_skill_camera": {"real_time_factor": real_time},
+            "resets": {"reset_ms": reset_ms, "reset_memory_growth_mb": memory_mb},
+            "kick_training": {"wall_s": train_s, "episodes": 400}, "workers": {"two_worker_speedup": speedup}}
+
+
+def test_a_full_runs_figures_are_judged_against_each_target_in_its_direction():
+    good = _against_targets(_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9))
+    bad = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5))
+    assert set(good) == set(TARGETS)
+    assert all(t["met"] is True for t in good.values()) and all(t["met"] is False for t in bad.values())
+    # 2 training episodes in 0.45 s scale to 90 s for 400: met, judged on the scaled time
+    assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 0.45, 1.9),
+                             "kick_training": {"wall_s": 0.45, "episodes": 2}})["kick_training_400_s"]["met"]
+    assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9), "quick": True})["reset_ms"]["met"] is None
 
 
 def test_step_costs_split_a_control_step_into_its_stages_and_bullets_phases():
