@@ -24,7 +24,7 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
     assert all(t["met"] is None for t in figures["targets"].values())  # tiny samples: no verdict
     assert table(figures).splitlines()[-1].endswith("not judged (quick run)")
     # the same table from a full run's verdicts: each target's line says whether it was met
-    verdicts = _against_targets({**_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5), "quick": False})
+    verdicts = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5))
     lines = table({**figures, "targets": verdicts}).split("against the targets (issue 9):\n")[1].splitlines()
     assert len(lines) == len(TARGETS) and all(line.endswith("NOT met") for line in lines)
 
