@@ -267,16 +267,14 @@ def worker_scaling(duels: int, chunk: int = 1) -> dict[str, float]:
     three runs of 40 duels gave 1.79x, 1.92x and 2.07x here; bracketed, 1.81x, 1.85x and 1.91x). The
     two-worker run plays all the duels in one go: splitting it would idle a worker at the end of each
     part."""
-    firsts = list(range(0, duels, chunk))
-    jobs = [(f, min(chunk, duels - f)) for f in firsts]
+    jobs = [(first, min(chunk, duels - first)) for first in range(0, duels, chunk)]
     half = len(jobs) // 2
     with _warm_pool(1) as one, _warm_pool(2) as two:
         one_s = _timed_jobs(one, jobs[:half])
         two_s = _timed_jobs(two, jobs)
         one_s += _timed_jobs(one, jobs[half:])
-    rates = {1: duels / one_s, 2: duels / two_s}
-    return {"duels_per_s_1_worker": rates[1], "duels_per_s_2_workers": rates[2],
-            "two_worker_speedup": rates[2] / rates[1]}
+    return {"duels_per_s_1_worker": duels / one_s, "duels_per_s_2_workers": duels / two_s,
+            "two_worker_speedup": one_s / two_s}
 
 
 def _warm_pool(workers: int) -> ProcessPoolExecutor:

@@ -45,7 +45,7 @@ def test_a_full_runs_figures_are_judged_against_each_target_in_its_direction():
     assert set(good) == set(TARGETS)
     assert all(t["met"] is True for t in good.values()) and all(t["met"] is False for t in bad.values())
     # 2 training episodes in 0.45 s scale to 90 s for 400: met, judged on the scaled time
-    assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 0.45, 1.9),
+    assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9),
                              "kick_training": {"wall_s": 0.45, "episodes": 2}})["kick_training_400_s"]["met"]
     assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9), "quick": True})["reset_ms"]["met"] is None
 
