@@ -8,7 +8,8 @@ thread), except the worker scaling, which runs the same evaluation duels in 1 an
   way, replays exactly those calls with bare ``stepSimulation`` and nothing else. Physics is
   deterministic, so both simulate the very same trajectory (checked at the end), and env time / bare
   time is the env's own overhead (action checks, skills, the referee after every physics step, touch
-  tracking, perception, observations).
+  tracking, perception, observations). Bare physics in simulated seconds per wall second is also the
+  ceiling of any duel's real-time factor on the machine: the table says so beside the truth duel's target.
 - A whole duel's real-time factor: simulated seconds per wall second, policies and all.
 - Resets per second and resident memory after 1 and after N resets.
 - The keeper's head camera: whole frames per second of render + blob detection (top and bottom in
@@ -30,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from robosoccer.sim.scene import KEEPER, STRIKER
+from robosoccer.sim.world import PHYSICS_DT_S
 
 TARGETS = {"joint_env_over_bare": 1.10, "skill_env_over_bare": 1.15, "skill_truth_real_time_factor": 5.0,
            "skill_camera_real_time_factor": 2.0, "reset_ms": 5.0, "reset_memory_growth_mb": 10.0,
@@ -103,6 +105,9 @@ def env_and_bare(action_mode: str, source: str, steps: int, repeats: int = 3) ->
     runs = [_env_and_bare_once(action_mode, source, steps, seed) for seed in range(repeats)]
     figures: dict[str, Any] = {key: float(np.median([r[key] for r in runs]))
                                for key in ("env_physics_steps_per_s", "bare_physics_steps_per_s", "env_over_bare")}
+    # bare physics as simulated seconds per wall second: no env, policy or perception can run this
+    # scene's duels faster, so it is the ceiling of the duels' real-time factors on this machine
+    figures["bare_real_time_factor"] = figures["bare_physics_steps_per_s"] * PHYSICS_DT_S
     figures["env_over_bare_runs"] = [round(r["env_over_bare"], 4) for r in runs]
     figures["same_trajectory"] = all(r["same_trajectory"] for r in runs)
     return figures
@@ -359,6 +364,8 @@ def table(f: dict[str, Any]) -> str:
     for key in ("duel_joint_truth", "duel_skill_truth", "duel_skill_noisy", "duel_skill_camera"):
         lines.append(f"  {key[5:]:<22} {f[key]['real_time_factor']:>6.1f}x real time  "
                      f"({f[key]['duels_per_s']:.2f} duels/s)")
+    lines.append(f"  the ceiling: bare physics of skill-mode duels ran at {_skill_ceiling(f):.1f}x real time "
+                 "(skill_scripted above, bare)")
     r = f["resets"]
     lines += ["", f"resets: {r['reset_ms']:.2f} ms each; resident memory {r['rss_mb_after_1']:.1f} MB after 1, "
               f"{r['rss_mb_after_n']:.1f} MB after all ({r['reset_memory_growth_mb']:+.1f} MB)",
@@ -371,4 +378,10 @@ def table(f: dict[str, Any]) -> str:
               "", "against the targets (issue 9):"]
     for name, t in f["targets"].items():
         lines.append(f"  {name:<30} {t['measured']:>9.3f}  target {t['target']:<6g} {_verdict(t['met'])}")
+        if name == "skill_truth_real_time_factor" and t["met"] is False and _skill_ceiling(f) < t["target"]:
+            lines[-1] += f" (bare physics itself ran at {_skill_ceiling(f):.1f}x)"
     return "\n".join(lines)
+
+
+def _skill_ceiling(f: dict[str, Any]) -> float:
+    return f["skill_scripted"]["bare_real_time_factor"]
