@@ -380,3 +380,24 @@ def test_link_index_names_the_links(scene: Scene) -> None:
     assert robot.link_index("l_foot") != robot.link_index("r_foot")
     with pytest.raises(KeyError, match="no link 'toe'"):
         robot.link_index("toe")
+
+
+def test_robots_collide_with_each_other_and_the_ground_but_not_with_themselves(scene: Scene) -> None:
+    """Each robot's links share a collision group its mask leaves out (so the broadphase does not pair a
+    robot's own links); every other pair must still collide: three robots 0.1 m apart overlap, and
+    each touches its neighbours and the ground."""
+    robots = [scene.robot(x=0.1 * k) for k in range(3)]
+    for robot in robots:
+        robot.reset((robot.torso_position()[0], 0.0, 0.0), 0.0)
+    scene.world.step()
+    touching = lambda a, b: len(scene.client.getContactPoints(bodyA=a.body_id, bodyB=b.body_id)) > 0  # noqa: E731
+    assert touching(robots[0], robots[1]) and touching(robots[1], robots[2])
+    assert all(touching(r, r) is False for r in robots)
+    assert all(len(scene.client.getContactPoints(bodyA=r.body_id, bodyB=scene.ground_id)) > 0 for r in robots)
+
+
+def test_a_world_holds_as_many_robots_as_it_has_collision_group_bits(scene: Scene) -> None:
+    for _ in range(nao_module.MAX_ROBOTS_PER_WORLD):
+        scene.robot()
+    with pytest.raises(ValueError, match="at most 29 NAOs"):
+        scene.robot()

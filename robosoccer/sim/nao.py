@@ -17,6 +17,10 @@ import numpy as np
 import pybullet as p
 
 URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "nao.urdf"
+# Bullet's collision groups 1 and 2 are its dynamic and static defaults (the ball, the ground, the goals);
+# each robot takes the next free bit of the 32-bit group, so a world holds up to 29 of them.
+_FIRST_ROBOT_GROUP = 4
+MAX_ROBOTS_PER_WORLD = 29
 
 
 @dataclass(frozen=True)
@@ -248,6 +252,7 @@ class Nao:
                 velocityGain=VELOCITY_GAIN,
                 maxVelocity=spec.velocity_radps,
             )
+        self._keep_own_links_apart()
         for foot in self._foot_indices:
             client.changeDynamics(
                 self.body_id,
@@ -379,6 +384,25 @@ class Nao:
             positionGains=self._motor_kp,
             velocityGains=self._motor_kd,
         )
+
+    def _keep_own_links_apart(self) -> None:
+        """Give every link of this robot a collision group of its own robot's, left out of its mask.
+
+        Self-collision is off (the URDF is loaded without ``URDF_USE_SELF_COLLISION``), yet the broadphase
+        still pairs any two of the robot's links whose bounding boxes overlap (27 pairs standing) and every
+        physics step the narrowphase turns each pair down. With the group masked out, those pairs never
+        form. The contacts are the very same: with the ground, the ball, the goals and the other robots,
+        whose groups each mask keeps.
+        """
+        client = self.client
+        name = client.getBodyInfo(self.body_id)[1]  # the URDF robot name
+        earlier = sum(1 for k in range(client.getNumBodies())
+                      if (b := client.getBodyUniqueId(k)) < self.body_id and client.getBodyInfo(b)[1] == name)
+        if earlier >= MAX_ROBOTS_PER_WORLD:
+            raise ValueError(f"at most {MAX_ROBOTS_PER_WORLD} NAOs fit in one world (one collision group bit each)")
+        group = _FIRST_ROBOT_GROUP << earlier
+        for link in range(-1, client.getNumJoints(self.body_id)):
+            client.setCollisionFilterGroupMask(self.body_id, link, group, ~group)
 
     # ------------------------------------------------------------------ sensors
     def read_joints(self) -> tuple[np.ndarray, np.ndarray]:
