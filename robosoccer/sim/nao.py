@@ -392,7 +392,8 @@ class Nao:
         still pairs any two of the robot's links whose bounding boxes overlap (27 pairs standing) and every
         physics step the narrowphase turns each pair down. With the group masked out, those pairs never
         form. The contacts are the very same: with the ground, the ball, the goals and the other robots,
-        whose groups each mask keeps.
+        whose groups each mask keeps. The robot's bit is found by counting the NAOs loaded before it, which
+        holds because bodies are never removed from a world (loaded once, then reset).
         """
         client = self.client
         name = client.getBodyInfo(self.body_id)[1]  # the URDF robot name
