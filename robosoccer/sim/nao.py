@@ -386,7 +386,7 @@ class Nao:
         )
 
     def _keep_own_links_apart(self) -> None:
-        """Give every link of this robot a collision group of its own robot's, left out of its mask.
+        """Put all of this robot's links in one collision group, the robot's own, and leave it out of their mask.
 
         Self-collision is off (the URDF is loaded without ``URDF_USE_SELF_COLLISION``), yet the broadphase
         still pairs any two of the robot's links whose bounding boxes overlap (27 pairs standing) and every
