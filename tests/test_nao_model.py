@@ -386,14 +386,18 @@ def test_robots_collide_with_each_other_and_the_ground_but_not_with_themselves(s
     """Each robot's links share a collision group its mask leaves out (so the broadphase does not pair a
     robot's own links); every other pair must still collide: three robots 0.1 m apart overlap, and
     each touches its neighbours and the ground."""
-    robots = [scene.robot(x=0.1 * k) for k in range(3)]
-    for robot in robots:
-        robot.reset((robot.torso_position()[0], 0.0, 0.0), 0.0)
+    robots = [scene.robot() for _ in range(3)]
+    for k, robot in enumerate(robots):
+        robot.reset((0.1 * k, 0.0, 0.0), 0.0)  # standing on the ground, 0.1 m apart
+
+    def touching(a: int, b: int) -> bool:
+        return len(scene.client.getContactPoints(bodyA=a, bodyB=b)) > 0
+
     scene.world.step()
-    touching = lambda a, b: len(scene.client.getContactPoints(bodyA=a.body_id, bodyB=b.body_id)) > 0  # noqa: E731
-    assert touching(robots[0], robots[1]) and touching(robots[1], robots[2])
-    assert all(touching(r, r) is False for r in robots)
-    assert all(len(scene.client.getContactPoints(bodyA=r.body_id, bodyB=scene.ground_id)) > 0 for r in robots)
+    ids = [r.body_id for r in robots]
+    assert touching(ids[0], ids[1]) and touching(ids[1], ids[2])
+    assert all(touching(i, i) is False for i in ids)
+    assert all(touching(i, scene.ground_id) for i in ids)
 
 
 def test_a_world_holds_as_many_robots_as_it_has_collision_group_bits(scene: Scene) -> None:
