@@ -4,6 +4,8 @@
     python scripts/step_costs.py --mode skill --steps 1000
     python scripts/step_costs.py --bullet             # also Bullet's own profile of 200 physics steps
     python scripts/step_costs.py --camera 4           # where camera duels' render time goes
+    python scripts/step_costs.py --calls              # PyBullet calls per control step, by function
+    python scripts/step_costs.py --contacts 4         # contact points per physics step in 4 truth duels
 
 The env's stages are timed by wrapping its methods (the wrapping adds about a microsecond per call);
 "physics" is `stepSimulation`, the rest is the env's overhead that `robosoccer bench` compares with bare
@@ -12,7 +14,11 @@ the physics leaves them: two to three times what the same call costs in a tight 
 `--bullet` records PyBullet's profile timings (STATE_LOGGING_PROFILE_TIMINGS) and sums them by phase:
 the constraint solver's set-up and iterations, collision detection, AABB updates. `--camera N` plays N
 skill duels with camera perception and counts the keeper's looks: views skipped (the ball out of them),
-windows rendered, whole images rendered, and their time.
+windows rendered, whole images rendered, and their time. `--calls` counts the env's calls into PyBullet
+per control step, by function (the bare replay makes only the steps and the motor commands). `--contacts
+N` plays N skill duels with truth perception and counts the contact points Bullet solves after every
+physics step, by what touches what, and how many of them lie apart (positive distance): the contacts
+that might not need to exist.
 """
 
 from __future__ import annotations
@@ -126,6 +132,95 @@ def camera_costs(duels: int) -> dict[str, float]:
     return {"real_time_factor": simulated_s / wall_s, "wall_s": wall_s, **counts}
 
 
+def client_call_counts(mode: str, source: str, steps: int) -> dict[str, float]:
+    """The env's PyBullet calls per control step, by function, most first, over ``steps`` control steps
+    of the same run as ``env_stage_costs`` (the resets' calls left out)."""
+    from robosoccer.bench import _env, _policies
+    from robosoccer.sim.scene import KEEPER, STRIKER
+
+    env = _env(mode)
+    striker, keeper = _policies(env, mode, source)
+    client = env.scene.client  # one BoundBulletClient, its functions instance attributes every part calls
+    counts: collections.Counter = collections.Counter()
+    counting = False  # only inside env.step: a reset's calls are not a control step's
+
+    def counted(name: str, function: Callable) -> Callable:
+        def call(*args, **kwargs):
+            if counting:
+                counts[name] += 1
+            return function(*args, **kwargs)
+        return call
+
+    for name, function in list(vars(client).items()):
+        if callable(function):
+            setattr(client, name, counted(name, function))
+    rng = np.random.default_rng(0)
+    try:
+        for k in range(steps):
+            if not env.agents or k == 0:
+                observations, infos = env.reset(seed=k)
+                striker.reset(rng)
+                keeper.reset(rng)
+            actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
+                       KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+            counting = True
+            observations, _, _, _, infos = env.step(actions)
+            counting = False
+    finally:
+        env.close()
+    return {name: value / steps for name, value in counts.most_common()}
+
+
+def contact_counts(duels: int) -> dict[str, float]:
+    """Skill duels with truth perception: contact points per physics step by the kind of pair, and how
+    many lie apart (positive distance) and how far at most."""
+    from robosoccer.bench import _env, _policies
+    from robosoccer.match import play_duels
+
+    env = _env("skill", "truth", max_cycles=900)
+    scene, client = env.scene, env.scene.client
+    robots = set(scene.robot_ids.values())
+    feet = {(robot.body_id, link) for robot in scene.robots.values() for link in robot._foot_indices}
+    goals = {scene.field.goal_id, scene.field.far_goal_id}
+    counts: collections.Counter = collections.Counter()
+    widest = 0.0
+    step = scene.world.step
+
+    def kind(a: int, link_a: int, b: int, link_b: int) -> str:
+        if scene.field.ground_id in (a, b):
+            other, link = (b, link_b) if a == scene.field.ground_id else (a, link_a)
+            if other == scene.ball.body_id:
+                return "the ball on the ground"
+            return "a foot on the ground" if (other, link) in feet else "another robot link on the ground"
+        if scene.ball.body_id in (a, b):
+            return "the ball and a goal" if goals & {a, b} else "the ball and a robot"
+        if a in robots and b in robots:
+            return "robot and robot"
+        return "a robot and a goal"
+
+    def counted_step() -> None:
+        nonlocal widest
+        step()
+        counts["(physics steps)"] += 1
+        for contact in client.getContactPoints():
+            counts[kind(contact[1], contact[3], contact[2], contact[4])] += 1
+            if contact[8] > 0.0:
+                counts["(apart)"] += 1
+                widest = max(widest, contact[8])
+
+    scene.world.step = counted_step
+    striker, keeper = _policies(env, "skill", "scripted")
+    try:
+        play_duels(env, striker, keeper, duels, seed=0)
+    finally:
+        env.close()
+    physics_steps = counts.pop("(physics steps)")
+    apart = counts.pop("(apart)", 0)
+    figures = {name: value / physics_steps for name, value in counts.most_common()}
+    return {"all points": sum(figures.values()), **figures, "of them apart": apart / physics_steps,
+            "widest gap (mm)": 1e3 * widest, "physics steps": float(physics_steps)}
+
+
 def bullet_phase_costs(physics_steps: int = 200) -> dict[str, float]:
     """Bullet's profile of ``physics_steps`` steps of the penalty scene (after a few random joint-mode
     control steps): microseconds per physics step by phase, inclusive of the phases inside it."""
@@ -176,6 +271,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--bullet", action="store_true", help="also Bullet's own profile of 200 physics steps")
     parser.add_argument("--camera", type=int, metavar="N",
                         help="only this: N skill duels with camera perception, what the keeper's camera rendered")
+    parser.add_argument("--calls", action="store_true",
+                        help="only this: the env's PyBullet calls per control step, by function")
+    parser.add_argument("--contacts", type=int, metavar="N",
+                        help="only this: N skill duels with truth perception, contact points per physics step")
     args = parser.parse_args(argv)
     if args.steps < 1:
         parser.error("--steps must be at least 1")
@@ -187,6 +286,22 @@ def main(argv: list[str] | None = None) -> int:
               f"{figures.pop('wall_s'):.1f} s")
         for name, value in figures.items():
             print(f"  {name:34s} {value:8.2f}" if name.endswith(" s") else f"  {name:34s} {value:8d}")
+        return 0
+    if args.contacts is not None:
+        if args.contacts < 1:
+            parser.error("--contacts needs at least 1 duel")
+        figures = contact_counts(args.contacts)
+        print(f"{args.contacts} truth duels, {figures.pop('physics steps'):.0f} physics steps; contact points per "
+              "physics step:")
+        for name, value in figures.items():
+            print(f"  {name:34s} {value:8.2f}")
+        return 0
+    if args.calls:
+        source = "scripted" if args.mode == "skill" else args.source
+        counts = client_call_counts(args.mode, source, args.steps)
+        print(f"{args.mode} mode ({source} actions): {sum(counts.values()):.1f} PyBullet calls per control step")
+        for name, value in counts.items():
+            print(f"  {name:34s} {value:8.2f}")
         return 0
     whole, costs = env_stage_costs(args.mode, "scripted" if args.mode == "skill" else args.source, args.steps)
     physics = costs.get("physics", 0.0)

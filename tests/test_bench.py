@@ -88,6 +88,28 @@ def test_step_costs_split_a_control_step_into_its_stages_and_bullets_phases():
     assert camera["window renders"] + camera["whole renders"] + skipped >= camera["looks"]
 
 
+def test_step_costs_count_the_envs_pybullet_calls_and_the_contacts_bullet_solves():
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "scripts"))
+    import step_costs
+
+    calls = step_costs.client_call_counts("joint", "random", 30)
+    # every control step: one motor command and one joint read (the observation) per robot, and four
+    # physics steps unless the referee decided the duel inside one (30 random steps: it does not)
+    assert calls["setJointMotorControlArray"] == 2 and calls["getJointStates"] == 2
+    assert calls["stepSimulation"] == 4
+    assert "resetBasePositionAndOrientation" not in calls  # the resets' calls are not counted
+    contacts = step_costs.contact_counts(1)
+    kinds = {k: v for k, v in contacts.items()
+             if k not in ("all points", "of them apart", "widest gap (mm)", "physics steps")}
+    assert contacts["all points"] == sum(kinds.values())
+    assert contacts["a foot on the ground"] > 4  # two robots on their feet most of the duel
+    assert contacts["the ball on the ground"] > 0.5  # it lies or rolls most of the duel; a kick lifts it briefly
+    assert 0 <= contacts["of them apart"] <= contacts["all points"] and contacts["widest gap (mm)"] >= 0
+
+
 def test_solver_ab_plays_the_same_seeds_under_each_variant_and_says_whether_they_went_the_same_way():
     import sys
     from pathlib import Path
