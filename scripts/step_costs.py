@@ -49,11 +49,26 @@ def _timed(totals: collections.Counter, name: str, function: Callable) -> Callab
     return call
 
 
+def _play(env, striker, keeper, steps: int, step: Callable) -> None:
+    """``steps`` control steps of the two policies, a new duel whenever one ends; every env.step is made
+    through ``step(actions)``, so the caller can time or count it apart from the resets."""
+    from robosoccer.sim.scene import KEEPER, STRIKER
+
+    rng = np.random.default_rng(0)
+    for k in range(steps):
+        if not env.agents or k == 0:
+            observations, infos = env.reset(seed=k)
+            striker.reset(rng)
+            keeper.reset(rng)
+        actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
+                   KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+        observations, _, _, _, infos = step(actions)
+
+
 def env_stage_costs(mode: str, source: str, steps: int) -> tuple[float, dict[str, float]]:
     """Microseconds per control step: the whole env.step and each stage of it."""
     from robosoccer.bench import _env, _policies
     from robosoccer.envs import penalty_obs
-    from robosoccer.sim.scene import KEEPER, STRIKER
 
     env = _env(mode)
     striker, keeper = _policies(env, mode, source)
@@ -69,22 +84,22 @@ def env_stage_costs(mode: str, source: str, steps: int) -> tuple[float, dict[str
     env.scene.world.step = _timed(totals, "physics", env.scene.world.step)
     env.scene.ball.update_touches = _timed(totals, "touch log", env.scene.ball.update_touches)
     env.referee.check = _timed(totals, "referee", env.referee.check)
-    rng = np.random.default_rng(0)
-    whole = 0.0
-    try:
-        for k in range(steps + 50):
-            if k == 50:  # after a warm-up
-                totals.clear()
-                whole = 0.0
-            if not env.agents or k == 0:
-                observations, infos = env.reset(seed=k)
-                striker.reset(rng)
-                keeper.reset(rng)
-            actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
-                       KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
-            started = time.perf_counter()
-            observations, _, _, _, infos = env.step(actions)
+    whole, made = 0.0, 0
+
+    def timed_step(actions: dict):
+        nonlocal whole, made
+        if made == 50:  # after a warm-up
+            totals.clear()
+            whole = 0.0
+        made += 1
+        started = time.perf_counter()
+        try:
+            return env.step(actions)
+        finally:
             whole += time.perf_counter() - started
+
+    try:
+        _play(env, striker, keeper, steps + 50, timed_step)
     finally:
         penalty_obs.sense = original_sense
         env.close()
@@ -136,7 +151,6 @@ def client_call_counts(mode: str, source: str, steps: int) -> dict[str, float]:
     """The env's PyBullet calls per control step, by function, most first, over ``steps`` control steps
     of the same run as ``env_stage_costs`` (the resets' calls left out)."""
     from robosoccer.bench import _env, _policies
-    from robosoccer.sim.scene import KEEPER, STRIKER
 
     env = _env(mode)
     striker, keeper = _policies(env, mode, source)
@@ -154,18 +168,17 @@ def client_call_counts(mode: str, source: str, steps: int) -> dict[str, float]:
     for name, function in list(vars(client).items()):
         if callable(function):
             setattr(client, name, counted(name, function))
-    rng = np.random.default_rng(0)
-    try:
-        for k in range(steps):
-            if not env.agents or k == 0:
-                observations, infos = env.reset(seed=k)
-                striker.reset(rng)
-                keeper.reset(rng)
-            actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
-                       KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
-            counting = True
-            observations, _, _, _, infos = env.step(actions)
+
+    def counted_step(actions: dict):
+        nonlocal counting
+        counting = True
+        try:
+            return env.step(actions)
+        finally:
             counting = False
+
+    try:
+        _play(env, striker, keeper, steps, counted_step)
     finally:
         env.close()
     return {name: value / steps for name, value in counts.most_common()}
