@@ -107,7 +107,8 @@ def test_step_costs_count_the_envs_pybullet_calls_and_the_contacts_bullet_solves
     assert contacts["all points"] == sum(kinds.values())
     assert contacts["a foot on the ground"] > 4  # two robots on their feet most of the duel
     assert contacts["the ball on the ground"] > 0.5  # it lies or rolls most of the duel; a kick lifts it briefly
-    assert 0 <= contacts["of them apart"] <= contacts["all points"] and contacts["widest gap (mm)"] >= 0
+    assert contacts["of them apart"] <= contacts["all points"]
+    assert contacts["widest gap (mm)"] < 20  # Bullet drops a point once it lies apart by its 2 cm threshold
 
 
 def test_solver_ab_plays_the_same_seeds_under_each_variant_and_says_whether_they_went_the_same_way():
