@@ -44,6 +44,7 @@ def parse_variant(text: str) -> dict[str, int | float]:
 
 @dataclass
 class Tally:
+    control_hz: int  # the env's, to turn control steps into simulated seconds
     wall_s: float = 0.0
     duels: list[tuple[str, int]] = field(default_factory=list)  # (outcome, control steps) per duel
 
@@ -67,7 +68,7 @@ def compare(variants: dict[str, dict[str, int | float]], duels: int, seed: int =
             env.close()
             raise ValueError(f"variant {label!r}: {error}") from None
         players[label] = (env, *_policies(env, "skill", "scripted"))
-    tallies = {label: Tally() for label in players}
+    tallies = {label: Tally(env.config.control_hz) for label, (env, _, _) in players.items()}
     try:
         for duel_seed in range(seed, seed + duels):
             for label, (env, striker, keeper) in players.items():
@@ -83,7 +84,7 @@ def compare(variants: dict[str, dict[str, int | float]], duels: int, seed: int =
     return tallies
 
 
-def table(tallies: dict[str, Tally], control_hz: int = 60) -> str:
+def table(tallies: dict[str, Tally]) -> str:
     base = tallies[DEFAULT]
     base_speed = base.cycles / base.wall_s
     lines = [f"{'variant':48} {'real time':>10} {'speed':>7}  duels"]
@@ -91,7 +92,7 @@ def table(tallies: dict[str, Tally], control_hz: int = 60) -> str:
         speed = tally.cycles / tally.wall_s
         changed = sum(a != b for a, b in zip(tally.duels, base.duels, strict=True))
         same = "-" if label == DEFAULT else ("the same" if not changed else f"{changed} of {len(base.duels)} differ")
-        lines.append(f"{label:48} {speed / control_hz:9.2f}x {speed / base_speed:7.3f}  {same}")
+        lines.append(f"{label:48} {speed / tally.control_hz:9.2f}x {speed / base_speed:7.3f}  {same}")
     return "\n".join(lines)
 
 

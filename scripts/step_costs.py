@@ -149,7 +149,7 @@ def camera_costs(duels: int) -> dict[str, float]:
 
 def client_call_counts(mode: str, source: str, steps: int) -> dict[str, float]:
     """The env's PyBullet calls per control step, by function, most first, over ``steps`` control steps
-    of the same run as ``env_stage_costs`` (the resets' calls left out)."""
+    of the policies ``env_stage_costs`` times (the resets' calls left out)."""
     from robosoccer.bench import _env, _policies
 
     env = _env(mode)
@@ -193,7 +193,6 @@ def contact_counts(duels: int) -> dict[str, float]:
     env = _env("skill", "truth", max_cycles=900)
     scene, client = env.scene, env.scene.client
     robots = set(scene.robot_ids.values())
-    feet = {(robot.body_id, link) for robot in scene.robots.values() for link in robot._foot_indices}
     goals = {scene.field.goal_id, scene.field.far_goal_id}
     counts: collections.Counter = collections.Counter()
     widest = 0.0
@@ -204,7 +203,8 @@ def contact_counts(duels: int) -> dict[str, float]:
             other, link = (b, link_b) if a == scene.field.ground_id else (a, link_a)
             if other == scene.ball.body_id:
                 return "the ball on the ground"
-            return "a foot on the ground" if (other, link) in feet else "another robot link on the ground"
+            is_foot = any(any(robot.feet_among({(other, link)})) for robot in scene.robots.values())
+            return "a foot on the ground" if is_foot else "another robot link on the ground"
         if scene.ball.body_id in (a, b):
             return "the ball and a goal" if goals & {a, b} else "the ball and a robot"
         if a in robots and b in robots:
