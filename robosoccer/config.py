@@ -15,6 +15,17 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from robosoccer.sim.materials import (
+    BALL_CARPET_FRICTION,
+    BALL_CARPET_RESTITUTION,
+    BALL_GOAL_RESTITUTION,
+    BALL_ROBOT_RESTITUTION,
+    BALL_SPINNING_FRICTION,
+    CARPET_DECELERATION_MPS2,
+    LINK_DAMPING,
+    Materials,
+)
+
 
 class ConfigError(ValueError):
     """A config file or override that does not fit its model; the message names the key path."""
@@ -68,9 +79,39 @@ class RenderConfig(StrictModel):
 
 
 class RefereeConfig(StrictModel):
+    """When the referee calls a duel: at once for a goal; for the rest once the ball stopped, or with
+    ``decide_early`` as soon as its rolling path settles the outcome (``robosoccer.rules.early_call``)."""
+
     moving_speed_mps: float = Field(0.10, gt=0)
     stop_speed_mps: float = Field(0.03, gt=0)
     stop_time_s: float = Field(0.5, gt=0)
+    decide_early: bool = Field(True, description="call save, short and wide once the ball's path settles them")
+    watch_early: bool = Field(False, description="with decide_early off: note the early call the referee would "
+                              "make (Referee.early_call) and play on; for measuring the rule")
+    early_line_margin_m: float = Field(0.10, ge=0, description="a ball called short stops this far before the line")
+    early_post_margin_m: float = Field(0.05, ge=0, description="a path called wide passes the posts this far out")
+    early_robot_margin_m: float = Field(0.30, ge=0, description="no robot link this close to the ball's path")
+    early_reach_speed_mps: float = Field(1.5, ge=0, description="how fast a robot may close in on the path")
+    early_reach_cap_m: float = Field(1.0, ge=0, description="the farthest a robot may close in (a dive's reach)")
+    early_slip_mps: float = Field(0.05, gt=0, description="a ball slipping faster over the carpet is not yet rolling")
+
+
+class PhysicsConfig(StrictModel):
+    """What the ball, carpet, robots and goals are made of (``robosoccer.sim.materials`` says where each
+    default comes from). The ranges are what an SPL carpet and foam ball can be."""
+
+    carpet_deceleration_mps2: float = Field(
+        CARPET_DECELERATION_MPS2, ge=0.2, le=0.6, description="a rolling ball's deceleration on the carpet"
+    )
+    ball_carpet_friction: float = Field(BALL_CARPET_FRICTION, gt=0, le=2.0)
+    ball_spinning_friction: float = Field(BALL_SPINNING_FRICTION, ge=0, le=0.01)
+    ball_carpet_restitution: float = Field(BALL_CARPET_RESTITUTION, ge=0, le=1)
+    ball_robot_restitution: float = Field(BALL_ROBOT_RESTITUTION, ge=0, le=1)
+    ball_goal_restitution: float = Field(BALL_GOAL_RESTITUTION, ge=0, le=1)
+    link_damping: float = Field(LINK_DAMPING, ge=0, le=1, description="Bullet's numerical damping on every body")
+
+    def materials(self) -> Materials:
+        return Materials(**self.model_dump())
 
 
 class NoisyPerceptionConfig(StrictModel):
@@ -137,6 +178,7 @@ class PenaltyEnvConfig(StrictModel):
     max_cycles: int = Field(900, ge=1, description="control steps before a timeout (900 = 15 s at 60 Hz)")
     start: StartConfig = StartConfig()
     referee: RefereeConfig = RefereeConfig()
+    physics: PhysicsConfig = PhysicsConfig()
     render: RenderConfig = RenderConfig()
 
     @model_validator(mode="after")

@@ -403,5 +403,5 @@ def test_robots_collide_with_each_other_and_the_ground_but_not_with_themselves(s
 def test_a_world_holds_as_many_robots_as_it_has_collision_group_bits(scene: Scene) -> None:
     for _ in range(nao_module.MAX_ROBOTS_PER_WORLD):
         scene.robot()
-    with pytest.raises(ValueError, match="at most 29 NAOs"):
+    with pytest.raises(ValueError, match=f"at most {nao_module.MAX_ROBOTS_PER_WORLD} NAOs"):
         scene.robot()

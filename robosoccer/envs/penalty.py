@@ -121,13 +121,14 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         """The scene and everything that holds its bodies: built once, and again only after a duel was
         aborted (a non-finite state can survive restoreState in the solver's contact caches)."""
         config = self.config
-        self.scene = PenaltyScene(gui=self.render_mode == "human")
+        materials = config.physics.materials()
+        self.scene = PenaltyScene(gui=self.render_mode == "human", materials=materials)
         if self.action_mode == "skill":
             self.keeper_skills = skill_mode.KeeperSkills(self.scene.robots[KEEPER], self.control_dt_s)
             self.set_piece = skill_mode.StrikerSetPiece(
                 self.scene.robots[STRIKER], self.control_dt_s, config.kick_controller, config.learned_kick
             )
-        self.referee = Referee(self.scene.field.goal, config.referee)
+        self.referee = Referee(self.scene.field.goal, config.referee, materials.carpet_deceleration_mps2)
         keeper = self.scene.robots[KEEPER]
         self.perception = KeeperPerception(config.perception, self.scene.client, keeper, self.scene.ball.body_id)
         self._keeper_asleep = False
@@ -253,6 +254,10 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             )
             if outcome is not None:
                 break
+        if outcome is None and referee.wants_early_check:
+            spin = scene.client.getBaseVelocity(ball.body_id)[1]
+            outcome = referee.check_early(scene.time_s, position, velocity, spin, ball.touched_by(KEEPER),
+                                          scene.robot_points_xy)
         return outcome, (position, velocity)
 
     def _check_agents(self, actions: dict[str, Any]) -> None:

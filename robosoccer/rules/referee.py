@@ -9,7 +9,9 @@ Outcomes (DESIGN.md section 2):
 - ``aborted``: the physics became non-finite or exploded (the env reports it, with the reason in infos).
 
 The referee is called after every physics step, so a fast ball cannot cross the line between checks:
-at 240 Hz a 10 m/s ball moves 4 cm per step, less than its own 10 cm diameter.
+at 240 Hz a 10 m/s ball moves 4 cm per step, less than its own 10 cm diameter. With
+``settings.decide_early`` it also calls ``save``, ``short`` and ``wide`` as soon as the ball's rolling
+path settles them (``robosoccer.rules.early_call``; ``check_early``, once per control step).
 """
 
 from __future__ import annotations
@@ -17,7 +19,9 @@ from __future__ import annotations
 import numpy as np
 
 from robosoccer.config import RefereeConfig
+from robosoccer.rules.early_call import EarlyCallRule, early_outcome
 from robosoccer.sim.field import BALL_RADIUS_M, FIELD_LENGTH_M, FIELD_WIDTH_M, GoalFrame
+from robosoccer.sim.materials import CARPET_DECELERATION_MPS2
 
 GOAL = "goal"
 SAVE = "save"
@@ -31,11 +35,25 @@ OUTCOMES = (GOAL, SAVE, WIDE, SHORT, TIMEOUT, ABORTED)
 class Referee:
     """Watches one duel; ``check`` returns the outcome on the step it is decided, else None."""
 
-    def __init__(self, goal: GoalFrame, settings: RefereeConfig | None = None) -> None:
+    def __init__(
+        self,
+        goal: GoalFrame,
+        settings: RefereeConfig | None = None,
+        deceleration_mps2: float = CARPET_DECELERATION_MPS2,
+    ) -> None:
         # The ball counts as played once faster than moving_speed_mps; a played ball slower than
         # stop_speed_mps for stop_time_s has stopped.
         self.goal = goal
-        self.settings = settings or RefereeConfig()
+        self.settings = settings = settings or RefereeConfig()
+        self.early_rule = EarlyCallRule(
+            deceleration_mps2=deceleration_mps2,
+            line_margin_m=settings.early_line_margin_m,
+            post_margin_m=settings.early_post_margin_m,
+            robot_margin_m=settings.early_robot_margin_m,
+            reach_speed_mps=settings.early_reach_speed_mps,
+            reach_cap_m=settings.early_reach_cap_m,
+            slip_mps=settings.early_slip_mps,
+        )
         self.reset()
 
     def reset(self) -> None:
@@ -43,6 +61,32 @@ class Referee:
         self._resting_since_s: float | None = None
         self.outcome: str | None = None
         self.decided_at_s: float | None = None
+        self.early_call: str | None = None
+        self.early_call_at_s: float | None = None
+
+    @property
+    def wants_early_check(self) -> bool:
+        """Whether check_early has anything to do now (the env then reads the ball's spin and the robots)."""
+        if self.outcome is not None or not self.ball_played:
+            return False
+        return self.settings.decide_early or (self.settings.watch_early and self.early_call is None)
+
+    def check_early(
+        self, time_s: float, ball_xyz, ball_velocity, ball_spin, keeper_touched: bool, robot_points
+    ) -> str | None:
+        """The early call, if the ball's path settles the duel now (``robot_points()`` gives the (N, 2)
+        link positions of both robots, read only when needed); with decide_early it ends the duel."""
+        if not self.wants_early_check:
+            return None
+        call = early_outcome(ball_xyz, ball_velocity, ball_spin, keeper_touched, self.goal, self.early_rule,
+                             robot_points)
+        if call is None:
+            return None
+        if not self.settings.decide_early:
+            self.early_call, self.early_call_at_s = call, time_s
+            return None
+        self.outcome, self.decided_at_s = call, time_s
+        return call
 
     def check(
         self, time_s: float, ball_xyz: np.ndarray, ball_speed_mps: float, keeper_touched: bool

@@ -6,15 +6,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robosoccer.sim.field import BALL_RADIUS_M, URDF_DIR
+from robosoccer.sim.field import BALL_GROUP, BALL_RADIUS_M, ROBOT_CARPET_GROUP, URDF_DIR
+from robosoccer.sim.materials import BALL_RESTITUTION_FACTOR, DEFAULT_MATERIALS, Materials
 
-# Foam ball on artificial turf: rolling friction makes a 2 m/s ball roll a few metres, as on an SPL
-# carpet; spinning friction stops it from spinning in place forever.
-BALL_ROLLING_FRICTION = 0.0008
-BALL_SPINNING_FRICTION = 0.0008
-BALL_LATERAL_FRICTION = 0.6
-BALL_RESTITUTION = 0.5
-BALL_DAMPING = 0.04
 # Contacts of one body that break off and resume within this gap are one touch (a foot pushing the
 # ball rattles in and out of contact from step to step).
 TOUCH_GAP_S = 0.1
@@ -31,19 +25,20 @@ class Touch:
 class Ball:
     """The SPL ball, loaded once per world and reset in place."""
 
-    def __init__(self, client) -> None:
+    def __init__(self, client, materials: Materials = DEFAULT_MATERIALS) -> None:
         self.client = client
         self.body_id = client.loadURDF(str(URDF_DIR / "ball.urdf"), basePosition=(0, 0, BALL_RADIUS_M))
         client.changeDynamics(
             self.body_id,
             -1,
-            lateralFriction=BALL_LATERAL_FRICTION,
-            rollingFriction=BALL_ROLLING_FRICTION,
-            spinningFriction=BALL_SPINNING_FRICTION,
-            restitution=BALL_RESTITUTION,
-            linearDamping=BALL_DAMPING,
-            angularDamping=BALL_DAMPING,
+            lateralFriction=materials.ball_lateral_friction,
+            rollingFriction=0.0,  # the carpet carries it (materials)
+            spinningFriction=materials.ball_spinning_friction,
+            restitution=BALL_RESTITUTION_FACTOR,
+            linearDamping=materials.link_damping,
+            angularDamping=materials.link_damping,
         )
+        client.setCollisionFilterGroupMask(self.body_id, -1, BALL_GROUP, ~ROBOT_CARPET_GROUP)  # rolls on its own
         self.touches: list[Touch] = []
         self._touched_by: set[str] = set()
         self._last_contact_s: dict[str, float] = {}

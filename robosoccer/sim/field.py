@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from robosoccer.sim.materials import CARPET_FRICTION, DEFAULT_MATERIALS, GOAL_FRAME_FRICTION, Materials
+
 URDF_DIR = Path(__file__).resolve().parents[2] / "urdf"
 
 # RoboCup SPL rule book (field section): lengths in metres.
@@ -39,6 +41,13 @@ BALL_RADIUS_M = BALL_DIAMETER_M / 2
 BALL_MASS_KG = 0.044
 
 NET_LINK = 0  # link index of the net in goal.urdf (the frame is the base)
+# Collision filter groups. PyBullet lets two bodies collide when either one's group is in the other's
+# mask (group A & mask B, or group B & mask A). 1 and 2 are Bullet's defaults for moving bodies (the
+# ball) and fixed ones (the goals); the two carpets take the top bits of a signed 32-bit group, and
+# each robot one bit from 4 up (nao.py), whose mask leaves out the ball's carpet.
+BALL_GROUP = 1
+ROBOT_CARPET_GROUP = 1 << 29
+BALL_CARPET_GROUP = 1 << 30
 
 GOAL_LINE_X_M = -FIELD_LENGTH_M / 2  # the defended goal's line (its field-side edge is the line)
 PENALTY_MARK_X_M = GOAL_LINE_X_M + PENALTY_MARK_DISTANCE_M
@@ -54,9 +63,10 @@ class GoalFrame:
 
 
 class Field:
-    """Loads the pitch (carpet and lines) and both goals as static bodies, once per world."""
+    """Loads the pitch (carpet and lines) and both goals as static bodies, once per world. The robots
+    stand on ``ground_id``; the ball rolls on ``ball_ground_id``, the same box (``ball_carpet``)."""
 
-    def __init__(self, client) -> None:
+    def __init__(self, client, materials: Materials = DEFAULT_MATERIALS) -> None:
         self.client = client
         self.ground_id = client.loadURDF(str(URDF_DIR / "field.urdf"), useFixedBase=True)
         # The defended goal at negative x opens towards +x; the far goal is its mirror image.
@@ -70,7 +80,41 @@ class Field:
             useFixedBase=True,
         )
         self.goal = GoalFrame()
-        client.changeDynamics(self.ground_id, -1, lateralFriction=1.0, restitution=0.3)
+        self.materials = materials
+        client.changeDynamics(self.ground_id, -1, lateralFriction=CARPET_FRICTION, restitution=0.0)
+        self.ball_ground_id = self._load_ball_carpet()
+        frame_restitution = materials.restitution_of(materials.ball_goal_restitution)
         for goal in (self.goal_id, self.far_goal_id):
-            client.changeDynamics(goal, -1, lateralFriction=0.5, restitution=0.6)  # the frame
+            client.changeDynamics(goal, -1, lateralFriction=GOAL_FRAME_FRICTION, restitution=frame_restitution)
             client.changeDynamics(goal, NET_LINK, lateralFriction=1.0, restitution=0.0)  # the net swallows it
+
+    def _load_ball_carpet(self) -> int:
+        """The carpet as the ball meets it: the pitch's own box again (``ball_carpet``)."""
+        shape = self.client.getCollisionShapeData(self.ground_id, -1)[0]
+        ball_ground = ball_carpet(self.client, [size / 2 for size in shape[3]], list(shape[5]), self.materials)
+        robots_only = ~(BALL_GROUP | ROBOT_CARPET_GROUP | BALL_CARPET_GROUP)
+        self.client.setCollisionFilterGroupMask(self.ground_id, -1, ROBOT_CARPET_GROUP, robots_only)
+        return ball_ground
+
+
+def ball_carpet(client, half_extents_m, centre_xyz_m, materials: Materials = DEFAULT_MATERIALS) -> int:
+    """A collision-only carpet box that only the ball touches, with the carpet's settings for the ball.
+
+    The field lays one under its pitch, the same box as the pitch's, which the ball does not touch: so
+    the carpet's rolling friction brakes the ball alone, not the feet, and the ball bounces on it while
+    feet land dead (``robosoccer.sim.materials``). Tests lay a longer one to roll a fast ball out.
+    """
+    box = client.createCollisionShape(client.GEOM_BOX, halfExtents=list(half_extents_m),
+                                      collisionFramePosition=list(centre_xyz_m))
+    # A body without a visual shape is drawn by its collision shape: a speck out of sight instead.
+    speck = client.createVisualShape(client.GEOM_SPHERE, radius=1e-4, visualFramePosition=[0.0, 0.0, -1.0])
+    body = client.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=box, baseVisualShapeIndex=speck)
+    client.setCollisionFilterGroupMask(body, -1, BALL_CARPET_GROUP, BALL_GROUP)
+    client.changeDynamics(
+        body,
+        -1,
+        lateralFriction=CARPET_FRICTION,
+        rollingFriction=materials.carpet_rolling_friction(BALL_RADIUS_M),
+        restitution=materials.restitution_of(materials.ball_carpet_restitution),
+    )
+    return body

@@ -16,11 +16,14 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
+from robosoccer.sim.field import BALL_CARPET_GROUP, ROBOT_CARPET_GROUP
+from robosoccer.sim.materials import DEFAULT_MATERIALS, Materials
+
 URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "nao.urdf"
-# Bullet's collision groups 1 and 2 are its dynamic and static defaults (the ball, the ground, the goals);
-# each robot takes the next free bit of the 32-bit group, so a world holds up to 29 of them.
+# Bullet's collision groups 1 and 2 are its dynamic and static defaults (the ball, the goals); each robot
+# takes the next free bit of the 32-bit group below the carpets' (field.py), so a world holds up to 27.
 _FIRST_ROBOT_GROUP = 4
-MAX_ROBOTS_PER_WORLD = 29
+MAX_ROBOTS_PER_WORLD = (ROBOT_CARPET_GROUP // _FIRST_ROBOT_GROUP).bit_length() - 1
 
 
 @dataclass(frozen=True)
@@ -128,7 +131,6 @@ VELOCITY_GAIN = 1.0
 # the friction cone is left, so feet still slide when pushed hard.
 FOOT_LATERAL_FRICTION = 1.0
 FOOT_SPINNING_FRICTION = 0.01
-FOOT_ROLLING_FRICTION = 0.0
 FOOT_FRICTION_ANCHOR = True
 # Soles are placed this far above the floor on reset, so no contact starts in penetration.
 RESET_SOLE_CLEARANCE_M = 0.0005
@@ -205,6 +207,7 @@ class Nao:
         position: tuple[float, float, float] = (0.0, 0.0, 0.0),
         yaw_rad: float = 0.0,
         rgba_accent: tuple[float, float, float, float] | None = None,
+        materials: Materials = DEFAULT_MATERIALS,
     ) -> None:
         self.client = client
         self.ground_id = int(ground_id)
@@ -259,9 +262,9 @@ class Nao:
                 foot,
                 lateralFriction=FOOT_LATERAL_FRICTION,
                 spinningFriction=FOOT_SPINNING_FRICTION,
-                rollingFriction=FOOT_ROLLING_FRICTION,
                 frictionAnchor=int(FOOT_FRICTION_ANCHOR),
             )
+        self._apply_materials(materials)
         if rgba_accent is not None:
             for name in ACCENT_LINKS:
                 client.changeVisualShape(self.body_id, self._link_index[name], rgbaColor=list(rgba_accent))
@@ -403,7 +406,7 @@ class Nao:
             raise ValueError(f"at most {MAX_ROBOTS_PER_WORLD} NAOs fit in one world (one collision group bit each)")
         group = _FIRST_ROBOT_GROUP << earlier
         for link in range(-1, client.getNumJoints(self.body_id)):
-            client.setCollisionFilterGroupMask(self.body_id, link, group, ~group)
+            client.setCollisionFilterGroupMask(self.body_id, link, group, ~(group | BALL_CARPET_GROUP))
 
     # ------------------------------------------------------------------ sensors
     def read_joints(self) -> tuple[np.ndarray, np.ndarray]:
@@ -528,6 +531,12 @@ class Nao:
         """Whether the left and the right foot are among ``touching``, (body id, link index) pairs."""
         return (self.body_id, self._foot_indices[0]) in touching, (self.body_id, self._foot_indices[1]) in touching
 
+    def link_positions_xy(self) -> list[tuple[float, float]]:
+        """Ground-plane positions (m) of the torso and every link's centre of mass, from one read."""
+        states = self.client.getLinkStates(self.body_id, self._link_ids, computeForwardKinematics=1)
+        base = self.client.getBasePositionAndOrientation(self.body_id)[0]
+        return [(base[0], base[1]), *[(s[0][0], s[0][1]) for s in states]]
+
     def centre_of_mass(self) -> np.ndarray:
         """World position (m) of the whole robot's centre of mass."""
         states = self.client.getLinkStates(self.body_id, self._link_ids, computeForwardKinematics=1)
@@ -573,6 +582,15 @@ class Nao:
             self.client.changeDynamics(self.body_id, link, activationState=enable)
         state = p.ACTIVATION_STATE_SLEEP if asleep else p.ACTIVATION_STATE_WAKE_UP
         self.client.changeDynamics(self.body_id, -1, activationState=state)
+
+    def _apply_materials(self, materials: Materials) -> None:
+        """No numerical damping on any link; every link meets the ball with the robot's restitution."""
+        client = self.client
+        client.changeDynamics(self.body_id, -1, linearDamping=materials.link_damping,
+                              angularDamping=materials.link_damping)
+        restitution = materials.restitution_of(materials.ball_robot_restitution)
+        for link in range(-1, client.getNumJoints(self.body_id)):
+            client.changeDynamics(self.body_id, link, restitution=restitution)
 
     def zmp(self) -> np.ndarray | None:
         """Centre of pressure (x, y) of the feet's ground contact normal forces; None without foot contact.

@@ -13,6 +13,7 @@ import numpy as np
 
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, Field
+from robosoccer.sim.materials import DEFAULT_MATERIALS, Materials
 from robosoccer.sim.nao import STAND_POSE_ARRAY, Nao
 from robosoccer.sim.world import OwnsPhysicsWorld, World
 
@@ -37,17 +38,17 @@ class StartPose:
 class PenaltyScene(OwnsPhysicsWorld):
     """Owns the bodies of one duel. ``robots`` maps agent names to their Nao."""
 
-    def __init__(self, gui: bool = False) -> None:
+    def __init__(self, gui: bool = False, materials: Materials = DEFAULT_MATERIALS) -> None:
         self.world = World(gui=gui)
         client = self.world.client
         self.client = client
-        self.field = Field(client)
-        self.ball = Ball(client)
+        self.field = Field(client, materials)
+        self.ball = Ball(client, materials)
         self.robots: dict[str, Nao] = {
             STRIKER: Nao(client, self.field.ground_id, position=(-3.0, 0.0, 0.0), yaw_rad=np.pi,
-                         rgba_accent=TEAM_COLOURS[STRIKER]),
+                         rgba_accent=TEAM_COLOURS[STRIKER], materials=materials),
             KEEPER: Nao(client, self.field.ground_id, position=(-4.4, 0.0, 0.0), yaw_rad=0.0,
-                        rgba_accent=TEAM_COLOURS[KEEPER]),
+                        rgba_accent=TEAM_COLOURS[KEEPER], materials=materials),
         }
         self.robot_ids = {name: robot.body_id for name, robot in self.robots.items()}
         self._snapshot = client.saveState()
@@ -63,6 +64,10 @@ class PenaltyScene(OwnsPhysicsWorld):
         # step; a collision pass makes them describe the new start, the same in a fresh world.
         self.client.performCollisionDetection()
         self.physics_steps = 0
+
+    def robot_points_xy(self) -> np.ndarray:
+        """(N, 2) ground-plane positions of every link of both robots (what the early call keeps clear)."""
+        return np.array([xy for robot in self.robots.values() for xy in robot.link_positions_xy()])
 
     def set_asleep(self, name: str, asleep: bool) -> None:
         """Put robot ``name`` at rest to sleep or keep it awake (``Nao.set_asleep``)."""
