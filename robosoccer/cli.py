@@ -114,6 +114,10 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--json", action="store_true", help="print the figures as JSON")
     bench.add_argument("--quick", action="store_true",
                        help="tiny samples, seconds in all: noisy figures, not judged against the targets")
+    bench.add_argument("--against", metavar="REV",
+                       help="instead: evaluation duels per core-second of every pairing, this code against git "
+                            "commit REV, the same duels on both sides in turn (robosoccer.bench_ab)")
+    bench.add_argument("--duels", type=int, default=10, help="with --against: duels per pairing and side")
 
     replay = commands.add_parser(
         "replay", help="look at, check, export or watch a replay file",
@@ -337,6 +341,14 @@ def _bench(args: argparse.Namespace) -> int:
     def say(text: str) -> None:
         print(f"bench: {text}", file=sys.stderr, flush=True)
 
+    if args.against is not None:
+        from robosoccer import bench_ab
+
+        if args.duels < 1:
+            raise bench_ab.BenchAgainstError(f"--duels must be at least 1, got {args.duels}")
+        figures = bench_ab.run(args.against, args.duels, progress=say)
+        print(json.dumps(figures, indent=1) if args.json else bench_ab.table(figures))
+        return 0
     figures = run(quick=args.quick, progress=say)
     print(json.dumps(figures, indent=1) if args.json else table(figures))
     return 0
@@ -475,6 +487,7 @@ EXPERIMENTS = {  # name: (config model, module, its run function)
 def main(argv: list[str] | None = None) -> int:
     from robosoccer.agents.policy_files import PolicyFileError
     from robosoccer.agents.registry import UnknownPolicyError
+    from robosoccer.bench_ab import BenchAgainstError
     from robosoccer.learning.qtable import QTableError
     from robosoccer.replay.format import ReplayError
     from robosoccer.replay.viewer import NoDisplayError
@@ -500,7 +513,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "experiment":
             return _experiment(args)
     except (BackendError, ConfigError, UnknownPolicyError, DisplayUnavailableError, OSError, PolicyFileError,
-            QTableError, RunDirError, ReplayError, NoDisplayError) as error:
+            QTableError, RunDirError, ReplayError, NoDisplayError, BenchAgainstError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader went away (e.g. `| head`): nothing left to say

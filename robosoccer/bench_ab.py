@@ -1,0 +1,131 @@
+"""``robosoccer bench --against REV``: evaluation duels per core-second, this code against commit REV.
+
+REV's files are taken out of git into a temporary folder, and for every pairing the same duels (the
+same seeds; for keeper drills the same fossel2010 evaluation shots) are played by REV's code and by
+this code in turn, each in a fresh process of this interpreter, so the machine's slow minutes fall on
+both alike. A side's figure is its duels divided by the CPU seconds its process spent playing them
+(``time.process_time``, set-up and one warm-up duel left out). The worker uses only what both sides
+have (``PenaltyEnv``, ``make_policy``, ``play_duel``, ``shot_list``), so REV may be any commit since those
+existed.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tarfile
+import tempfile
+from collections.abc import Callable
+from io import BytesIO
+from pathlib import Path
+from typing import Any
+
+from robosoccer.config import KEEPER_DRILL
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+SKILL_STRIKERS = ("striker_scripted", "rspso_striker", "striker_q")
+SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn")
+# The issue's targets (issue 23): duels per core-second, this code over the commit before it.
+TARGETS = {"rspso_striker v keeper_q": 2.5, "drill v keeper_rules": 2.5, "drill v keeper_q": 2.5,
+           "drill v keeper_dqn": 2.5, "drill v keeper_still": 2.5, "striker_scripted v keeper_rules": 1.4}
+DRILL_ENV = dict(KEEPER_DRILL)
+DRILL_SHOT_SEED = 2013  # fossel2010's evaluation shots (its seed 2010 + 3), and its 4 s duels:
+DRILL_MAX_CYCLES = 240
+DUEL_MAX_CYCLES = 900
+WARM_UP_SEED = 10**6
+
+WORKER = r"""
+import json, sys, time
+spec = json.loads(sys.argv[1])
+from robosoccer.agents.registry import make_policy
+from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.match import play_duel
+from robosoccer.rules.shots import shot_list
+env = PenaltyEnv(spec["env"], max_cycles=spec["max_cycles"])
+striker = make_policy(spec["striker"], env, "striker_0")
+keeper = make_policy(spec["keeper"], env, "keeper_0")
+seeds = spec["seeds"]
+shots = shot_list(spec["shot_seed"], len(seeds) + 1, env.config.shots) if spec["drill"] else None
+def options(i):
+    return {"shot": shots[i].as_dict()} if shots else None
+play_duel(env, striker, keeper, spec["warm_up_seed"], options=options(len(seeds)))
+outcomes, simulated, started = [], 0.0, time.process_time()
+for i, seed in enumerate(seeds):
+    outcomes.append(play_duel(env, striker, keeper, seed, options=options(i)).outcome)
+    simulated += env.scene.time_s
+cpu_s = time.process_time() - started
+print(json.dumps({"cpu_s": cpu_s, "simulated_s": simulated, "outcomes": outcomes, "root": spec["root"]}))
+"""
+
+
+class BenchAgainstError(RuntimeError):
+    """The other commit cannot be had (not a git checkout, an unknown revision)."""
+
+
+def pairings() -> list[tuple[str, str, str, dict[str, Any]]]:
+    """(label, striker, keeper, env settings): every shipped striker against every keeper, and drills."""
+    duels = [(f"{s} v {k}", s, k, {"action_mode": "skill"}) for s in SKILL_STRIKERS for k in SKILL_KEEPERS]
+    drills = [(f"drill v {k}", "striker_scripted", k, DRILL_ENV) for k in SKILL_KEEPERS]
+    return duels + drills
+
+
+def export_revision(revision: str, into: Path) -> Path:
+    """REV's tracked files, unpacked under ``into``; raises BenchAgainstError without git or REV."""
+    try:
+        archive = subprocess.run(["git", "-C", str(REPO_ROOT), "archive", "--format=tar", revision],
+                                 capture_output=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError) as error:
+        detail = getattr(error, "stderr", b"") or b""
+        raise BenchAgainstError(f"cannot take commit {revision!r} out of git in {REPO_ROOT}: "
+                                f"{detail.decode(errors='replace').strip() or error}") from None
+    with tarfile.open(fileobj=BytesIO(archive)) as tar:
+        tar.extractall(into, filter="data")
+    return into
+
+
+def _play(root: Path, spec: dict[str, Any]) -> dict[str, Any]:
+    env = {**os.environ, "PYTHONPATH": str(root), "OMP_NUM_THREADS": "1"}
+    done = subprocess.run([sys.executable, "-c", WORKER, json.dumps({**spec, "root": str(root)})],
+                          capture_output=True, text=True, env=env, cwd=root)
+    if done.returncode != 0:
+        raise RuntimeError(f"the duels under {root} failed:\n{done.stderr[-2000:]}")
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    if Path(result["root"]) != root:
+        raise RuntimeError("the worker ran another checkout's code")
+    return result
+
+
+def run(revision: str, duels: int, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Both sides on every pairing, ``duels`` duels each; the figures per pairing and their ratio."""
+    say = progress or (lambda text: None)
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="robosoccer-ab-") as folder:
+        old_root = export_revision(revision, Path(folder))
+        for label, striker, keeper, settings in pairings():
+            drill = settings is DRILL_ENV
+            spec = {"env": settings, "max_cycles": DRILL_MAX_CYCLES if drill else DUEL_MAX_CYCLES,
+                    "striker": striker, "keeper": keeper,
+                    "seeds": list(range(duels)), "drill": drill, "shot_seed": DRILL_SHOT_SEED,
+                    "warm_up_seed": WARM_UP_SEED}
+            say(f"{label}: {duels} duels with {revision}, then with this code")
+            old, new = _play(old_root, spec), _play(REPO_ROOT, spec)
+            rows.append({"pairing": label, "duels": duels,
+                         "old_duels_per_core_s": duels / old["cpu_s"], "new_duels_per_core_s": duels / new["cpu_s"],
+                         "old_simulated_s": old["simulated_s"], "new_simulated_s": new["simulated_s"],
+                         "old_outcomes": old["outcomes"], "new_outcomes": new["outcomes"]})
+            rows[-1]["ratio"] = rows[-1]["new_duels_per_core_s"] / rows[-1]["old_duels_per_core_s"]
+    return {"against": revision, "duels_per_pairing": duels, "pairings": rows}
+
+
+def table(figures: dict[str, Any]) -> str:
+    lines = [f"evaluation duels per core-second, this code against {figures['against']} "
+             f"({figures['duels_per_pairing']} duels a pairing, the same seeds and shots on both sides):",
+             f"  {'pairing':<34} {'before':>8} {'now':>8} {'ratio':>7}  {'sim s before/now':>17}  target"]
+    for row in figures["pairings"]:
+        target = TARGETS.get(row["pairing"])
+        verdict = "" if target is None else f">= {target}: {'met' if row['ratio'] >= target else 'NOT met'}"
+        lines.append(f"  {row['pairing']:<34} {row['old_duels_per_core_s']:>8.3f} {row['new_duels_per_core_s']:>8.3f} "
+                     f"{row['ratio']:>7.2f}  {row['old_simulated_s']:>8.0f}/{row['new_simulated_s']:<8.0f}  {verdict}")
+    return "\n".join(lines)
