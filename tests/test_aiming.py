@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from robosoccer.rules.aiming import (
@@ -86,3 +87,13 @@ def test_points_the_striker_cannot_face_are_left_out():
         return ys > 5
 
     assert best_target(MARK, 0.3, 1.5, spread_deg=1.0, allowed=nothing) == best_target(MARK, 0.3, 1.5, spread_deg=1.0)
+
+
+def test_the_ball_needs_longer_than_distance_over_speed_and_a_slow_one_never_arrives():
+    from robosoccer.rules.rolling import arrival_time_s, stopping_distance_m
+    from robosoccer.sim.materials import CARPET_DECELERATION_MPS2 as a
+
+    assert arrival_time_s(2.0, 2.0) > 1.0
+    assert arrival_time_s(2.0, 2.0) == pytest.approx((2.0 - (4.0 - 4.0 * a) ** 0.5) / a)
+    assert arrival_time_s(stopping_distance_m(1.0) + 0.01, 1.0) == float("inf")
+    assert list(arrival_time_s(np.array([0.0, 10.0]), 1.0)) == [0.0, float("inf")]

@@ -1,10 +1,10 @@
 """Where to shoot (DESIGN.md section 3, seed 000): the best point T in the goal mouth given the ball and
-the keeper, and the paper's objective for a shot direction. Geometry only: no physics here.
+the keeper, and the paper's objective for a shot direction. Geometry and the rolling law only.
 
 - The keeper needs ``KeeperReach.time_to(dy)`` to cover a lateral distance dy along its goal line: a
   reaction time, then a dive covers up to ``dive_reach_m`` in ``dive_time_s``; farther than that it
-  must strafe the rest first at ``strafe_speed_mps``. The ball needs its distance over its speed to
-  reach the line.
+  must strafe the rest first at ``strafe_speed_mps``. The ball rolls there at the carpet's constant
+  deceleration (``rules.rolling``), so it needs longer than its distance over its start speed.
 - T is the point of the goal mouth with the most time to spare (keeper's time minus the ball's),
   kept inside the posts (where the whole ball is over the line: ``exit_y``, which matters for oblique
   shots from close in) by the ball's radius plus a margin that grows with the distance and the kick's
@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robosoccer.rules.rolling import arrival_time_s
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
 
 AWAY_VALUE = 1e6  # the objective of a direction at or past 90 degrees from T
@@ -85,7 +86,7 @@ def best_target(ball_xy, keeper_y_m: float | None, ball_speed_mps: float, spread
         ys = np.array([0.0])
     if allowed is not None and np.any(mask := np.asarray(allowed(ys), dtype=bool)):
         ys = ys[mask]
-    ball_times = np.hypot(goal_line_x_m - ball[0], ys - ball[1]) / ball_speed_mps
+    ball_times = arrival_time_s(np.hypot(goal_line_x_m - ball[0], ys - ball[1]), ball_speed_mps)
     keeper_times = np.array([reach.time_to(y - keeper_y_m) for y in ys])
     slack = keeper_times - ball_times
     best = int(np.argmax(slack))

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robosoccer.rules.rolling import stopping_distance_m
 from robosoccer.sim.field import (
     BALL_RADIUS_M,
     FIELD_LENGTH_M,
@@ -81,7 +82,7 @@ def path_end(position, velocity, goal: GoalFrame, rule: EarlyCallRule) -> PathEn
     if speed == 0.0:
         return PathEnd((x, y), 0.0, leaves=False, into_goal=False)
     ux, uy = vx / speed, vy / speed
-    length = speed * speed / (2.0 * rule.deceleration_mps2)
+    length = stopping_distance_m(speed, rule.deceleration_mps2)
     # The lines the referee calls on: the whole ball past the goal line, a touch line or the far line.
     limits = []
     if ux < 0:
@@ -125,10 +126,9 @@ def robots_clear(position, speed_mps: float, end: PathEnd, robot_points: np.ndar
     fraction = s / end.length_m if end.length_m > 0 else np.zeros_like(s)
     px = x + (end.xy[0] - x) * fraction
     py = y + (end.xy[1] - y) * fraction
-    # Time to reach distance s at constant deceleration: (v - sqrt(v^2 - 2 a s)) / a.
+    # Along the path up to where it stops, so every point is reached (no inf).
     a = rule.deceleration_mps2
-    remaining = np.maximum(speed_mps * speed_mps - 2.0 * a * s, 0.0)
-    arrival_s = (speed_mps - np.sqrt(remaining)) / a
+    arrival_s = (speed_mps - np.sqrt(np.maximum(speed_mps * speed_mps - 2.0 * a * s, 0.0))) / a
     clearance = rule.robot_margin_m + np.minimum(rule.reach_cap_m, rule.reach_speed_mps * arrival_s)
     dx = robot_points[:, 0:1] - px[np.newaxis, :]
     dy = robot_points[:, 1:2] - py[np.newaxis, :]

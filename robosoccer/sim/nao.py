@@ -72,6 +72,15 @@ JOINTS: tuple[JointSpec, ...] = (
 )
 JOINT_BY_NAME: dict[str, JointSpec] = {spec.name: spec for spec in JOINTS}
 
+# The per-body cap, PyBullet's one joint-speed limit per body, holds driven and back-driven joints
+# alike: the fastest servo's speed (the wrists', 24.6 rad/s). What it lets through: when a dive lands,
+# the ground back-drives the shoulders and elbows at 21-24.6 rad/s, about three times their servos'
+# speed, pinned at this cap (scripts/joint_speeds.py). Capping at the arms' and hands' 8.33 rad/s was
+# tried: it holds them to 1.16x, but the roll then clears the ball in only 18 and 19 of 20 trials
+# (from 20 of 20), at the edge of its promise, and it would slow the wrists below their servos; so the
+# cap stays, and the figure is documented here and in docs/physics.md.
+BODY_SPEED_CAP_RADPS = max(s.velocity_radps for s in JOINTS)
+
 COUPLED_JOINT = "RHipYawPitch"  # driven by LHipYawPitch's motor: the two are one motor on the robot
 COUPLED_TO = "LHipYawPitch"
 ACTUATED_JOINTS: tuple[str, ...] = tuple(spec.name for spec in JOINTS if spec.name != COUPLED_JOINT)
@@ -237,11 +246,11 @@ class Nao:
         self._motor_kd = [VELOCITY_GAIN] * len(specs)
         self._foot_indices = tuple(self._link_index[name] for name in FOOT_LINKS)
 
-        # PyBullet 3.2.7 keeps one joint-speed cap per body (changeDynamics' maxJointVelocity): set it to
-        # the fastest joint as a hard physical cap. The per-joint limits go on each joint's motor: a
-        # one-off setJointMotorControl2(maxVelocity=...) clamps the velocity that motor may ask for, and
-        # the clamp stays in force for every later setJointMotorControlArray call.
-        client.changeDynamics(self.body_id, -1, maxJointVelocity=max(s.velocity_radps for s in JOINTS))
+        # PyBullet 3.2.7 keeps one joint-speed cap per body (changeDynamics' maxJointVelocity), which holds
+        # every joint, driven or back-driven; see BODY_SPEED_CAP_RADPS. The per-joint limits go on each
+        # joint's motor: a one-off setJointMotorControl2(maxVelocity=...) clamps the velocity that motor may
+        # ask for, and the clamp stays in force for every later setJointMotorControlArray call.
+        client.changeDynamics(self.body_id, -1, maxJointVelocity=BODY_SPEED_CAP_RADPS)
         for spec in JOINTS:
             j = self._joint_index[spec.name]
             client.changeDynamics(self.body_id, j, jointDamping=0.0)
