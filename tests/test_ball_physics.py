@@ -9,8 +9,14 @@ import pytest
 from robosoccer.config import ConfigError, PenaltyEnvConfig, validate
 from robosoccer.sim import materials
 from robosoccer.sim.ball import Ball
-from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M, GOAL_POST_DIAMETER_M, Field
-from robosoccer.sim.field import ball_carpet
+from robosoccer.sim.field import (
+    BALL_RADIUS_M,
+    GOAL_INNER_WIDTH_M,
+    GOAL_LINE_X_M,
+    GOAL_POST_DIAMETER_M,
+    Field,
+    ball_carpet,
+)
 from robosoccer.sim.nao import Nao
 from robosoccer.sim.world import World
 
