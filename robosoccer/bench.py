@@ -37,7 +37,9 @@ import numpy as np
 from robosoccer.sim.scene import KEEPER, STRIKER
 from robosoccer.sim.world import PHYSICS_DT_S
 
-TARGETS = {"joint_env_over_bare": 1.10, "skill_env_over_bare": 1.15, "skill_truth_real_time_factor": 5.0,
+# Issue 23 put ratios that hold on any machine in place of issue 9's absolute 5x real time: the env within
+# 10% of bare physics in both modes, and the truth duel at 0.93 of bare physics of those very duels.
+TARGETS = {"joint_env_over_bare": 1.10, "skill_env_over_bare": 1.10, "skill_truth_over_ceiling": 0.93,
            "skill_camera_real_time_factor": 2.0, "reset_ms": 5.0, "reset_memory_growth_mb": 10.0,
            "kick_training_400_s": 180.0, "two_worker_speedup": 1.8}
 
@@ -384,7 +386,7 @@ def run(quick: bool = False, progress: Callable[[str], None] | None = None) -> d
 def _against_targets(f: dict[str, Any]) -> dict[str, dict[str, Any]]:
     measured = {"joint_env_over_bare": f["joint_random"]["env_over_bare"],
                 "skill_env_over_bare": f["skill_scripted"]["env_over_bare"],
-                "skill_truth_real_time_factor": f["duel_skill_truth"]["real_time_factor"],
+                "skill_truth_over_ceiling": f["duel_skill_truth"]["real_time_factor"] / _skill_ceiling(f),
                 "skill_camera_real_time_factor": f["duel_skill_camera"]["real_time_factor"],
                 "reset_ms": f["resets"]["reset_ms"], "reset_memory_growth_mb": f["resets"]["reset_memory_growth_mb"],
                 "kick_training_400_s": f["kick_training"]["wall_s"] * 400 / f["kick_training"]["episodes"],
@@ -427,11 +429,9 @@ def table(f: dict[str, Any]) -> str:
               f"{f['kick_training']['episodes']} episodes in {f['kick_training']['wall_s']:.1f} s",
               f"evaluation duels: {f['workers']['duels_per_s_1_worker']:.2f}/s with 1 worker, "
               f"{f['workers']['duels_per_s_2_workers']:.2f}/s with 2 ({f['workers']['two_worker_speedup']:.2f}x)",
-              "", "against the targets (issue 9):"]
+              "", "against the targets:"]
     for name, t in f["targets"].items():
         lines.append(f"  {name:<30} {t['measured']:>9.3f}  target {t['target']:<6g} {_verdict(t['met'])}")
-        if name == "skill_truth_real_time_factor" and t["met"] is False and _skill_ceiling(f) < t["target"]:
-            lines[-1] += f" (bare physics itself ran at {_skill_ceiling(f):.1f}x)"
     return "\n".join(lines)
 
 

@@ -23,30 +23,29 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
     assert figures["resets"]["reset_ms"] > 0 and figures["camera"]["sightings_per_s"] > 0
     assert figures["camera"]["frames_per_s"] > 0
     assert figures["workers"]["duels_per_s_2_workers"] > 0
-    assert set(figures["targets"]) == {"joint_env_over_bare", "skill_env_over_bare", "skill_truth_real_time_factor",
+    assert set(figures["targets"]) == {"joint_env_over_bare", "skill_env_over_bare", "skill_truth_over_ceiling",
                                        "skill_camera_real_time_factor", "reset_ms", "reset_memory_growth_mb",
                                        "kick_training_400_s", "two_worker_speedup"}
     assert all(t["met"] is None for t in figures["targets"].values())  # tiny samples: no verdict
     assert table(figures).splitlines()[-1].endswith("not judged (quick run)")
     # the same table from a full run's verdicts: each target's line says whether it was met
-    verdicts = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5))
+    verdicts = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5, ceiling=4.04))
     slow_physics = {**figures["duel_skill_truth"], "bare_real_time_factor": 4.04}
     text = table({**figures, "duel_skill_truth": slow_physics, "targets": verdicts})
     assert "the ceiling: bare physics of the same skill_truth duels ran at 4.0x real time\n" in text
-    lines = text.split("against the targets (issue 9):\n")[1].splitlines()
-    assert len(lines) == len(TARGETS) and all(line.endswith("NOT met") for line in lines if "truth" not in line)
-    # the truth duel's target beyond what bare physics reached: the line says so
-    assert [line for line in lines if "truth" in line][0].endswith("NOT met (bare physics itself ran at 4.0x)")
-    fast_physics = {**figures["duel_skill_truth"], "bare_real_time_factor": 6.0}
-    text = table({**figures, "duel_skill_truth": fast_physics, "targets": verdicts})
-    assert all(line.endswith("NOT met") for line in text.split("(issue 9):\n")[1].splitlines())
+    lines = text.split("against the targets:\n")[1].splitlines()
+    assert len(lines) == len(TARGETS) and all(line.endswith("NOT met") for line in lines)
+    # the truth duel against its ceiling: 1.5x of 4.04x is 0.37 of it; at 1.5x of 1.6x it is met
+    assert [line for line in lines if "truth" in line][0].split()[1] == "0.371"
+    met = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5, ceiling=1.6))
+    assert met["skill_truth_over_ceiling"]["met"] is True
 
 
-def _figures(over_bare, real_time, reset_ms, memory_mb, train_s, speedup):
+def _figures(over_bare, real_time, reset_ms, memory_mb, train_s, speedup, ceiling=5.0):
     """What ``_against_targets`` reads of a bench run."""
     return {"quick": False, "joint_random": {"env_over_bare": over_bare},
             "skill_scripted": {"env_over_bare": over_bare},
-            "duel_skill_truth": {"real_time_factor": real_time},
+            "duel_skill_truth": {"real_time_factor": real_time, "bare_real_time_factor": ceiling},
             "duel_skill_camera": {"real_time_factor": real_time},
             "resets": {"reset_ms": reset_ms, "reset_memory_growth_mb": memory_mb},
             "kick_training": {"wall_s": train_s, "episodes": 400}, "workers": {"two_worker_speedup": speedup}}
@@ -132,3 +131,27 @@ def test_solver_ab_plays_the_same_seeds_under_each_variant_and_says_whether_they
     lines = solver_ab.table(tallies).splitlines()
     assert [line.split()[0] for line in lines[2:]] == ["same", "soft"]
     assert lines[2].endswith("the same") and lines[3].endswith("1 of 1 differ")
+
+
+def test_bench_against_a_commit_plays_the_same_duels_on_both_sides(monkeypatch):
+    from robosoccer import bench_ab
+
+    one = [("striker_scripted v keeper_still", "striker_scripted", "keeper_still", {"action_mode": "skill"}),
+           ("drill v keeper_rules", "striker_scripted", "keeper_rules", bench_ab.DRILL_ENV)]
+    monkeypatch.setattr(bench_ab, "pairings", lambda: one)
+    figures = bench_ab.run("HEAD", 1)
+    assert [row["pairing"] for row in figures["pairings"]] == [label for label, *_ in one]
+    for row in figures["pairings"]:
+        assert row["old_duels_per_core_s"] > 0 and row["new_duels_per_core_s"] > 0
+        assert row["ratio"] == row["new_duels_per_core_s"] / row["old_duels_per_core_s"]
+        assert len(row["old_outcomes"]) == len(row["new_outcomes"]) == 1
+    text = bench_ab.table(figures)
+    assert "against HEAD" in text and "drill v keeper_rules" in text and ">= 2.5" in text
+
+
+def test_bench_against_an_unknown_commit_is_one_line_and_exit_2(capsys):
+    from robosoccer.cli import main
+
+    assert main(["bench", "--against", "no-such-commit-anywhere"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "no-such-commit-anywhere" in err
