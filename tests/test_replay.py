@@ -213,3 +213,21 @@ def test_the_committed_example_replay_loads_and_verifies():
     assert replay.complete and len(replay.duels) == 2
     assert replay.header["match"]["command"].startswith("robosoccer play")
     assert verify_replay(replay).exact  # a change to the env or the format that breaks old replays shows here
+
+
+@pytest.mark.parametrize("decide_early", [True, False])
+def test_a_recording_verifies_with_and_without_the_early_call(tmp_path, decide_early):
+    from robosoccer.config import PenaltyEnvConfig
+    from robosoccer.envs.penalty import PenaltyEnv
+
+    env = PenaltyEnv(PenaltyEnvConfig(action_mode="skill", referee={"decide_early": decide_early}), max_cycles=600)
+    striker, keeper = make_policy("striker_scripted", env, STRIKER), make_policy("keeper_rules", env, KEEPER)
+    path = tmp_path / "early.replay"
+    recorder = ReplayRecorder(path, env, match={"striker": "striker_scripted", "keeper": "keeper_rules"})
+    result = play_duels(env, striker, keeper, 1, seed=11, recorder=recorder)
+    recorder.finish({"outcomes": [d.outcome for d in result.duels]})
+    env.close()
+    replay = load_replay(path)
+    assert replay.header["env_config"]["referee"]["decide_early"] is decide_early
+    verification = verify_replay(replay)
+    assert verification.exact, verification.summary()
