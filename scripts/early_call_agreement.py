@@ -25,9 +25,11 @@ from pathlib import Path
 from tqdm import tqdm
 
 from robosoccer.agents.registry import make_policy
-from robosoccer.config import PenaltyEnvConfig
+from robosoccer.config import PenaltyEnvConfig, RefereeConfig
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.match import play_duel
+from robosoccer.rules.early_call import EarlyCallRule, early_outcome
+from robosoccer.sim.scene import KEEPER
 
 SKILL_STRIKERS = ("striker_scripted", "rspso_striker", "striker_q")
 SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn")
@@ -39,13 +41,45 @@ PAIRINGS = (
       for k in SKILL_KEEPERS],
 )
 WATCHING = {"referee": {"decide_early": False, "watch_early": True}}
+# Other robot reaches watched beside the configured one, to choose the default: (margin, speed, cap).
+VARIANTS = {"reach 0.20 + 1.0 m/s up to 0.5": (0.20, 1.0, 0.5), "reach 0.15 + 0.5 m/s up to 0.3": (0.15, 0.5, 0.3),
+            "robots where they are, 0.15": (0.15, 0.0, 0.0)}
 _ENVS: dict[str, PenaltyEnv] = {}
+
+
+class VariantWatch:
+    """An env observer: after every control step, the first call each variant rule would make."""
+
+    def __init__(self) -> None:
+        base = RefereeConfig()
+        self.rules = {name: EarlyCallRule(deceleration_mps2=0.35, line_margin_m=base.early_line_margin_m,
+                                          post_margin_m=base.early_post_margin_m, robot_margin_m=m,
+                                          reach_speed_mps=v, reach_cap_m=c, slip_mps=base.early_slip_mps)
+                      for name, (m, v, c) in VARIANTS.items()}
+        self.calls: dict[str, tuple[str, float]] = {}
+
+    def on_reset(self, env, seed, options) -> None:
+        self.calls = {}
+
+    def on_step(self, env, actions) -> None:
+        referee, scene = env.referee, env.scene
+        if referee.outcome is not None or not referee.ball_played or len(self.calls) == len(self.rules):
+            return
+        position, orientation = scene.client.getBasePositionAndOrientation(scene.ball.body_id)
+        velocity, spin = scene.client.getBaseVelocity(scene.ball.body_id)
+        for name, rule in self.rules.items():
+            if name not in self.calls:
+                call = early_outcome(position, velocity, spin, scene.ball.touched_by(KEEPER), scene.field.goal,
+                                     rule, scene.robot_points_xy)
+                if call is not None:
+                    self.calls[name] = (call, scene.time_s)
 
 
 def _env(settings: dict) -> PenaltyEnv:
     key = json.dumps(settings, sort_keys=True)
     if key not in _ENVS:
-        _ENVS[key] = PenaltyEnv(PenaltyEnvConfig.model_validate({**settings, **WATCHING}))
+        env = _ENVS[key] = PenaltyEnv(PenaltyEnvConfig.model_validate({**settings, **WATCHING}))
+        env.observers.append(VariantWatch())
     return _ENVS[key]
 
 
@@ -60,7 +94,8 @@ def play(job: tuple[int, int]) -> dict:
     referee = env.referee
     return {"pairing": label, "seed": seed, "early_call": referee.early_call,
             "early_call_at_s": referee.early_call_at_s, "outcome": result.outcome,
-            "decided_at_s": result.decided_at_s, "simulated_s": env.scene.time_s}
+            "decided_at_s": result.decided_at_s, "simulated_s": env.scene.time_s,
+            "variants": {name: list(call) for name, call in env.observers[0].calls.items()}}
 
 
 def agrees(row: dict) -> bool:
@@ -90,6 +125,13 @@ def summary(rows: list[dict]) -> str:
               f"{sum(r['simulated_s'] for r in rows):.0f} s played on", "", "disagreements:"]
     lines += [f"- {r['pairing']} seed {r['seed']}: early {r['early_call']} at {r['early_call_at_s']:.2f} s, "
               f"played on {r['outcome']} at {r['decided_at_s']}" for r in rows if not agrees(r)] or ["- none"]
+    lines += ["", "other robot reaches, watched in the same duels (calls, agreeing duels, simulated s):"]
+    for name in VARIANTS:
+        calls = [r.get("variants", {}).get(name) for r in rows]
+        agreeing = sum(c is None or c[0] == r["outcome"] for c, r in zip(calls, rows, strict=True))
+        time_s = sum(c[1] if c else r["simulated_s"] for c, r in zip(calls, rows, strict=True))
+        lines.append(f"- {name}: {sum(c is not None for c in calls)} calls, {agreeing} of {total} agree "
+                     f"({100.0 * agreeing / max(total, 1):.2f}%), {time_s:.0f} s")
     return "\n".join(lines)
 
 
