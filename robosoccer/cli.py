@@ -31,6 +31,19 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _config_file(given: str | None):
+    """A --config as given, or where no such file is here, the shipped config of that name (so the
+    documented ``--config configs/selfplay_small.yaml`` runs from any directory of an installed package)."""
+    from pathlib import Path
+
+    from robosoccer.resources import data_dir
+
+    if given is None or Path(given).exists():
+        return given
+    shipped = data_dir("configs") / Path(given).name
+    return shipped if Path(given).parent.name == "configs" and shipped.is_file() else given
+
+
 def _add_set(command: argparse.ArgumentParser) -> None:
     command.add_argument("--set", action="append", default=[], metavar="KEY.PATH=VALUE",
                          help="override one config value (repeatable), e.g. --set max_cycles=600")
@@ -244,7 +257,8 @@ def _play(args: argparse.Namespace) -> int:
     from robosoccer.match import play_duels
     from robosoccer.sim.scene import KEEPER, STRIKER
 
-    match = _with_flags(load_yaml(args.config, MatchConfig, args.set), args, ("duels", "seed", "striker", "keeper"))
+    match = _with_flags(load_yaml(_config_file(args.config), MatchConfig, args.set), args,
+                        ("duels", "seed", "striker", "keeper"))
     config = match.env
     if args.kick:
         config = config.model_copy(update={"kick_controller": args.kick})
@@ -286,7 +300,7 @@ def _shootout(args: argparse.Namespace) -> int:
     from robosoccer.match import Side, play_shootout
     from robosoccer.sim.scene import KEEPER, STRIKER
 
-    data = load_yaml(args.config, ShootoutConfig, args.set).model_dump(mode="json")
+    data = load_yaml(_config_file(args.config), ShootoutConfig, args.set).model_dump(mode="json")
     for side in ("a", "b"):
         for role in ("striker", "keeper"):
             if (flag := getattr(args, f"{side}_{role}")) is not None:
@@ -397,7 +411,7 @@ def _train_keeper(args: argparse.Namespace) -> int:
     from robosoccer.config import KeeperTrainConfig
     from robosoccer.train.keeper import train_keeper
 
-    config = load_yaml(args.config, KeeperTrainConfig, args.set)
+    config = load_yaml(_config_file(args.config), KeeperTrainConfig, args.set)
     if args.episodes:
         config = config.model_copy(update={"episodes": args.episodes})
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
@@ -414,7 +428,7 @@ def _train_kick(args: argparse.Namespace) -> int:
     from robosoccer.config import KickTrainConfig
     from robosoccer.train.kick import train_kick
 
-    config = load_yaml(args.config, KickTrainConfig, args.set)
+    config = load_yaml(_config_file(args.config), KickTrainConfig, args.set)
     if args.episodes:
         config = config.model_copy(update={"episodes": args.episodes})
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
@@ -436,7 +450,7 @@ def _selfplay(args: argparse.Namespace) -> int:
     from robosoccer.train.backends import make_backend
     from robosoccer.train.selfplay import run_selfplay
 
-    config = load_yaml(args.config, SelfPlayConfig, args.set)
+    config = load_yaml(_config_file(args.config), SelfPlayConfig, args.set)
     out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
     backend = make_backend(args.workers, args.ray)
     print(f"self-play: {config.phases} phases of {config.duels_per_phase} duels ({config.striker.learner} and "
@@ -458,7 +472,7 @@ def _experiment(args: argparse.Namespace) -> int:
     import robosoccer.config as models
 
     model_name, module_name, runner_name = EXPERIMENTS[args.which]
-    config = load_yaml(args.config, getattr(models, model_name), args.set)
+    config = load_yaml(_config_file(args.config), getattr(models, model_name), args.set)
     run = getattr(importlib.import_module(module_name), runner_name)
     report = run(config, args.out, args.workers, progress=not args.no_progress, command=_experiment_command(args))
     print(f"report: {report}")

@@ -13,7 +13,9 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-POLICY_DIR = Path(__file__).resolve().parents[2] / "policies"
+from robosoccer.resources import data_dir
+
+POLICY_DIR = data_dir("policies")
 CARD_FORMAT = 1
 
 

@@ -9,9 +9,10 @@ files from these constants and a test checks that the committed files match.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
-URDF_DIR = Path(__file__).resolve().parents[2] / "urdf"
+from robosoccer.resources import data_dir
+
+URDF_DIR = data_dir("urdf")
 
 # RoboCup SPL rule book (field section): lengths in metres.
 FIELD_LENGTH_M = 9.0  # goal line to goal line

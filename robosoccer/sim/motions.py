@@ -28,6 +28,7 @@ import bisect
 import functools
 import math
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +42,7 @@ from robosoccer.sim.nao import (
     STAND_POSE_ARRAY,
 )
 
-MOTION_DIR = Path(__file__).resolve().parent / "motion_data"
+MOTION_DIR = Path(str(resources.files("robosoccer.sim") / "motion_data"))
 JOINT_INDEX = {name: i for i, name in enumerate(ACTUATED_JOINTS)}
 MAX_SPEED_RADPS = np.array([JOINT_BY_NAME[name].velocity_radps for name in ACTUATED_JOINTS])
 INTERPOLATIONS = ("smooth", "linear")

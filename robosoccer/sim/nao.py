@@ -16,7 +16,9 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
-URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "nao.urdf"
+from robosoccer.resources import data_dir
+
+URDF_PATH: Path = data_dir("urdf") / "nao.urdf"
 # Bullet's collision groups 1 and 2 are its dynamic and static defaults (the ball, the ground, the goals);
 # each robot takes the next free bit of the 32-bit group, so a world holds up to 29 of them.
 _FIRST_ROBOT_GROUP = 4
