@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import robosoccer.envs.kick  # noqa: F401  (registers robosoccer/Kick-v0)
 from robosoccer.config import KickEnvConfig
 from robosoccer.envs.kick import KickEnv
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS

@@ -1,7 +1,7 @@
 """``robosoccer/Kick-v0``: Claes 2009's MDP for learning the shot, on the full dynamics.
 
-    import gymnasium, robosoccer.envs.kick
-    env = gymnasium.make("robosoccer/Kick-v0")            # or KickEnv(config=KickEnvConfig(...))
+    import gymnasium
+    env = gymnasium.make("robosoccer:robosoccer/Kick-v0")  # or KickEnv(config=KickEnvConfig(...))
 
 Set-up (``KickEnvConfig``): the ball on the centre spot, the robot 0.153 m behind it and 0.049 m to its
 right, facing the goal at negative x; ``reset`` plays the scripted kick's weight shift onto the right
@@ -208,5 +208,3 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
     def close(self) -> None:
         self.scene.close()
 
-
-gymnasium.register(id="robosoccer/Kick-v0", entry_point="robosoccer.envs.kick:KickEnv")
