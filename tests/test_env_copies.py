@@ -1,27 +1,95 @@
-"""Envs own their PyBullet world: pickling or copying one is refused with a clear error (a copy would
-share the world, and its end would disconnect the original's); closing twice is safe; 16 envs stepped
-in turn stay independent."""
+"""Envs own their PyBullet world. Pickling one gives a fresh env of the same config with a world of its
+own (the running state is not carried over), so the standard vectorisers work: SuperSuit's PettingZoo path
+to SB3 on 0 and 2 worker processes, Gymnasium's AsyncVectorEnv (spawned workers) of the single-agent view.
+Copying is refused with a clear error (a copy would share the world, and its end would disconnect the
+original's); closing twice is safe; 16 envs stepped in turn stay independent."""
 
 import copy
 import pickle
 
+import gymnasium
 import numpy as np
 import pytest
 
 from robosoccer.config import KickEnvConfig
 from robosoccer.envs.kick import KickEnv
+from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.envs.wrappers import SingleAgentDuel
+from robosoccer.sim.world import World
 
 
-@pytest.mark.parametrize("make", ["penalty", "kick"])
-def test_an_env_cannot_be_pickled_or_copied_and_stays_usable(make_env, make):
-    env = make_env() if make == "penalty" else KickEnv(KickEnvConfig())
-    env.reset(seed=0)
-    for attempt in (pickle.dumps, copy.deepcopy, copy.copy):
-        with pytest.raises(TypeError, match="owns a PyBullet physics world and cannot be pickled or copied"):
+def _clients(env) -> set[int]:
+    scene = env.duel.scene if isinstance(env, SingleAgentDuel) else env.scene
+    return {scene.client._client}
+
+
+@pytest.mark.parametrize("make", ["penalty", "kick", "single"])
+def test_unpickling_builds_a_fresh_env_of_the_same_config_and_copying_is_refused(make_env, make):
+    if make == "penalty":
+        env = make_env(max_cycles=40, action_mode="skill")
+    elif make == "kick":
+        env = KickEnv(KickEnvConfig(learner_steps=3))
+    else:
+        env = SingleAgentDuel("keeper", action_mode="skill", max_cycles=40)
+    first, _ = env.reset(seed=3)
+    for attempt in (copy.deepcopy, copy.copy):
+        with pytest.raises(TypeError, match="owns a PyBullet physics world and cannot be copied"):
             attempt(env)
-    env.reset(seed=1)  # its world is still there
+    twin = pickle.loads(pickle.dumps(env))
+    assert type(twin) is type(env) and _clients(twin).isdisjoint(_clients(env))  # its own world
+    inner = twin.duel if make == "single" else twin
+    assert inner.config == (env.duel if make == "single" else env).config
+    if make == "penalty":
+        assert twin.agents == [] and twin.max_cycles == 40  # no duel in play: reset it first
+    again, _ = twin.reset(seed=3)
+    if make == "penalty":
+        first, again = first["keeper_0"], again["keeper_0"]
+    assert np.array_equal(again, first)  # the same duel from a seed
+    env.reset(seed=1)  # the original's world is still there
+    twin.close()
     env.close()
     env.close()  # and closing twice is safe
+
+
+def test_a_bare_world_still_refuses_pickling():
+    world = World()
+    with pytest.raises(TypeError, match="cannot be pickled or copied"):
+        pickle.dumps(world)
+    world.close()
+
+
+def test_the_penalty_env_says_it_is_parallelizable(make_env):
+    assert make_env().metadata["is_parallelizable"] is True
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("num_cpus", [0, 2])
+def test_supersuits_vectorisers_feed_sb3s_ppo(num_cpus):
+    import supersuit
+    from stable_baselines3 import PPO
+
+    env = PenaltyEnv(max_cycles=30, action_mode="joint")
+    vec = supersuit.pettingzoo_env_to_vec_env_v1(env)
+    vec = supersuit.concat_vec_envs_v1(vec, 2, num_cpus=num_cpus, base_class="stable_baselines3")
+    assert vec.num_envs == 4  # two copies of the duel, two agents each
+    model = PPO("MlpPolicy", vec, n_steps=32, batch_size=64, n_epochs=1, device="cpu")  # seed=: SuperSuit has no seed()
+    model.learn(total_timesteps=256)
+    assert model.num_timesteps >= 256
+    vec.close()
+    env.close()
+
+
+@pytest.mark.slow
+def test_async_vector_env_of_the_single_agent_duel_in_spawned_workers():
+    duel = SingleAgentDuel("keeper", action_mode="skill", max_cycles=60)
+    vector = gymnasium.vector.AsyncVectorEnv([lambda: duel] * 2, context="spawn")  # each worker unpickles it
+    observations, _ = vector.reset(seed=[5, 5])
+    assert np.array_equal(observations[0], observations[1])
+    for _ in range(3):
+        observations, rewards, terminated, truncated, _ = vector.step(np.array([0, 0]))
+    assert np.array_equal(observations[0], observations[1])
+    vector.close()
+    duel.close()
 
 
 def test_sixteen_envs_stepped_in_turn_stay_independent(make_env):

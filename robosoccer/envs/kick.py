@@ -70,6 +70,9 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         self.t = 0
         self.done = True
 
+    def _init_kwargs(self) -> dict[str, Any]:  # pickling gives a fresh env of this config (OwnsPhysicsWorld)
+        return {"config": self.config, "render_mode": self.render_mode}
+
     # --- episode -----------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)

@@ -63,7 +63,11 @@ FAULT_SPEED_MPS = 50.0  # nor does the ball (the hardest kick here is about 2.5 
 
 
 class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
-    metadata = {"render_modes": ["rgb_array", "human"], "name": "penalty_v0", "render_fps": 60}
+    """Pickling an env gives a fresh one of the same config (its own world, no duel in play, no
+    observers; see ``OwnsPhysicsWorld``); copying one is refused."""
+
+    metadata = {"render_modes": ["rgb_array", "human"], "name": "penalty_v0", "render_fps": 60,
+                "is_parallelizable": True}
 
     def __init__(
         self,
@@ -116,6 +120,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         # Observers (a replay recorder, say) hear of every reset and step: on_reset(env, seed, options)
         # and on_step(env, actions), called after the env has done its part.
         self.observers: list[Any] = []
+
+    def _init_kwargs(self) -> dict[str, Any]:
+        return {"config": self.config, "max_cycles": self.max_cycles, "render_mode": self.render_mode}
 
     def _build_world(self) -> None:
         """The scene and everything that holds its bodies: built once, and again only after a duel was

@@ -15,6 +15,10 @@ usual and the role's ignored actions sent as a placeholder; the rewards of those
 summed. The keeper then decides about four times a second, the striker once per duel (its set-up).
 In ``joint`` mode every control step is a decision.
 
+Pickling one gives a fresh duel of the same arguments (the penalty env's own rule: its own world, no
+episode in play), so Gymnasium's ``AsyncVectorEnv`` and SB3's ``SubprocVecEnv`` can make their copies
+from an env; copying one is refused, as the penalty env's copy is.
+
 Imports only the env and the policy registry; Stable-Baselines3 or any Gymnasium learner can use it.
 """
 
@@ -28,6 +32,7 @@ import numpy as np
 from robosoccer.config import PenaltyEnvConfig
 from robosoccer.envs.penalty import OPPONENT, PenaltyEnv
 from robosoccer.sim.scene import KEEPER, STRIKER
+from robosoccer.sim.world import rebuild
 
 ROLE_AGENTS = {"striker": STRIKER, "keeper": KEEPER, STRIKER: STRIKER, KEEPER: KEEPER}
 
@@ -55,6 +60,17 @@ class SingleAgentDuel(gymnasium.Env):
         self._placeholder = self._idle_action()
         self._observations: dict[str, np.ndarray] = {}
         self._infos: dict[str, dict[str, Any]] = {}
+        self._init_kwargs = {"role": role, "opponent": opponent,
+                             "config": self.duel.config, "max_cycles": max_cycles, "decisions_only": decisions_only,
+                             "render_mode": render_mode}
+
+    def __reduce__(self):
+        return rebuild, (type(self), self._init_kwargs)
+
+    def __copy__(self, *_memo):
+        self.duel.__copy__()  # refused: a copy would share the duel's world
+
+    __deepcopy__ = __copy__
 
     def _idle_action(self):
         if isinstance(self.action_space, gymnasium.spaces.Discrete):

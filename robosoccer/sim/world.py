@@ -32,16 +32,36 @@ class BoundBulletClient(BulletClient):
                 setattr(self, name, functools.partial(function, physicsClientId=self._client))
 
 
+def rebuild(cls: type, kwargs: dict) -> OwnsPhysicsWorld:
+    return cls(**kwargs)
+
+
 class OwnsPhysicsWorld:
-    """For classes that own a PyBullet client (directly or through a scene): pickling or copying one
-    would give a second object on the *same* client (the client is a number), whose end disconnects the
-    first one's world too. Refused, with what to do instead."""
+    """For classes that own a PyBullet client (directly or through a scene). Copying one is refused: a copy
+    would be a second object on the *same* client (the client is a number), whose end disconnects the
+    first one's world too. Pickling is allowed where the class says how it was made (``_init_kwargs``):
+    unpickling builds a fresh object from those arguments, with a world of its own, so vectorisers that
+    pickle an env to make their copies (SuperSuit, SB3's SubprocVecEnv, Gymnasium's AsyncVectorEnv) get
+    new envs of the same config. The running state (the episode in play, observers) is not carried over:
+    reset the copy before stepping it. A class without ``_init_kwargs`` refuses pickling too."""
 
-    def _refuse(self, *_args, **_kwargs):
-        raise TypeError(f"a {type(self).__name__} owns a PyBullet physics world and cannot be pickled or copied "
-                        "(a copy would share that world): make a new one from the same config instead")
+    def _init_kwargs(self) -> dict | None:
+        """The constructor's arguments that rebuild this object; None: it cannot be pickled."""
+        return None
 
-    __reduce_ex__ = __reduce__ = __copy__ = __deepcopy__ = _refuse
+    def __reduce__(self):
+        kwargs = self._init_kwargs()
+        if kwargs is None:
+            raise TypeError(f"a {type(self).__name__} owns a PyBullet physics world and cannot be pickled or "
+                            "copied (a copy would share that world): make a new one from the same config instead")
+        return rebuild, (type(self), kwargs)
+
+    def _refuse_copy(self, *_args, **_kwargs):
+        raise TypeError(f"a {type(self).__name__} owns a PyBullet physics world and cannot be copied (a copy would "
+                        "share that world): make a new one from the same config instead"
+                        + (", or pickle it for a fresh one" if self._init_kwargs() is not None else ""))
+
+    __copy__ = __deepcopy__ = _refuse_copy
 
 
 class DisplayUnavailableError(RuntimeError):
