@@ -24,6 +24,7 @@ import numpy as np
 import torch
 from safetensors.torch import load_file
 
+from robosoccer import exact
 from robosoccer.agents.policy_files import (
     PolicyFileError,
     card_section,
@@ -140,8 +141,18 @@ class DQNKeeper:
         self.decisions = 0
 
     def q_values(self, features: np.ndarray) -> np.ndarray:
-        with torch.no_grad():
-            return self.network(torch.from_numpy(features[None])).numpy()[0].astype(np.float64)
+        """Q(s, .) of the online network, computed in float64 from its float32 weights with
+        ``robosoccer.exact``'s products, not torch's CPU kernels (which MKL and ATen pick by the CPU's
+        features): a decision is the same on every machine. Training's updates still run in torch."""
+        with torch.no_grad():  # the weights as they are now (a learner's change after every update)
+            layers = [(m.weight.double().numpy(), m.bias.double().numpy())
+                      for m in self.network if isinstance(m, torch.nn.Linear)]
+        x = np.asarray(features, dtype=np.float64)
+        for i, (weight, bias) in enumerate(layers):
+            x = exact.matvec(weight, x) + bias
+            if i < len(layers) - 1:
+                x = np.maximum(x, 0.0)  # ReLU
+        return x
 
     def act(self, observation: np.ndarray, info: dict[str, Any]) -> int:
         if not info.get("deciding", False):

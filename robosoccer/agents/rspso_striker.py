@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from robosoccer import exact
 from robosoccer.agents.skill_scripted import observed
 from robosoccer.envs.skill_mode import aim_target_y
 from robosoccer.learning.rspso import RSPSO, RSPSOSettings
@@ -40,8 +41,11 @@ def approach_torso_x(ball_xy: np.ndarray, target_y: np.ndarray) -> np.ndarray:
     """The x of the striker's torso in the approach pose for a left-foot kick at each goal-line point
     ``target_y`` (``envs.skill_mode.approach_pose``, vectorised)."""
     forward, left = ball_position_for_kick("left")
-    yaw = np.arctan2(np.asarray(target_y, dtype=np.float64) - ball_xy[1], GOAL_LINE_X_M - ball_xy[0])
-    return ball_xy[0] - (np.cos(yaw) * forward - np.sin(yaw) * left)
+    ys = np.asarray(target_y, dtype=np.float64)
+    bx, by = float(ball_xy[0]), float(ball_xy[1])
+    # math's functions, not numpy's array kernels (numpy picks those by the CPU: AVX-512 ones differ)
+    yaws = (math.atan2(y - by, GOAL_LINE_X_M - bx) for y in ys.reshape(-1).tolist())
+    return np.array([bx - (math.cos(yaw) * forward - math.sin(yaw) * left) for yaw in yaws]).reshape(ys.shape)
 
 
 def goal_frame(observation: np.ndarray) -> tuple[np.ndarray, float]:
@@ -50,12 +54,12 @@ def goal_frame(observation: np.ndarray) -> tuple[np.ndarray, float]:
     posts = observed(observation, "goal_posts").reshape(2, 2)  # the +y post, then the -y post
     centre = posts.mean(axis=0)
     along = posts[0] - posts[1]
-    along /= np.linalg.norm(along)
+    along /= exact.norm(along)
     into_field = np.array([along[1], -along[0]])  # +y rotated by -90 degrees: the field's +x
     ball = observed(observation, "ball_position")[:2] - centre
     keeper = observed(observation, "opponent_pose")[:2] - centre
-    ball_xy = np.array([GOAL_LINE_X_M + ball @ into_field, ball @ along])
-    return ball_xy, float(keeper @ along)
+    ball_xy = np.array([GOAL_LINE_X_M + exact.dot(ball, into_field), exact.dot(ball, along)])
+    return ball_xy, exact.dot(keeper, along)
 
 
 class RSPSOStriker:

@@ -34,6 +34,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
+from robosoccer import exact
 from robosoccer.config import KickEnvConfig
 from robosoccer.envs.kick_scene import LEG, STANCE_FOOT, KickScene
 from robosoccer.envs.render import render_view
@@ -156,7 +157,7 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         if np.hypot(*direction) < 1e-6:
             return 0.0
         wanted = self.goal_centre - np.array(self.scene.ball_start_xy)
-        return max(0.0, float(direction @ wanted / (np.linalg.norm(direction) * np.linalg.norm(wanted))))
+        return max(0.0, exact.dot(direction, wanted) / (exact.norm(direction) * exact.norm(wanted)))
 
     def _shot_value(self, direction: np.ndarray) -> float:
         return self.config.reward.speed_weight * self.scene.ball_top_speed_mps * self._straightness(direction)

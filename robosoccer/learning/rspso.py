@@ -27,11 +27,12 @@ How we read the paper's equations (6-10):
 from __future__ import annotations
 
 import bisect
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from robosoccer import exact
 
 Objective = Callable[[np.ndarray], float]
 
@@ -137,7 +138,7 @@ class _Swarm:
             raise ValueError(f"budget ({budget}) must cover at least one evaluation per particle ({particles})")
         self.budget, self.rng = budget, rng
         self.width = self.high - self.low
-        self.diagonal = float(np.linalg.norm(self.width))
+        self.diagonal = exact.norm(self.width)
         self.x = rng.uniform(self.low, self.high, size=(particles, self.low.size))
         self.v = np.zeros_like(self.x)
         self.evaluations = 0
@@ -221,8 +222,8 @@ class RSPSO:
         """(D1, D2) as bucket indices, flattened: the distances to the particle's and the swarm's best
         over the box's diagonal."""
         diagonal = swarm.diagonal
-        d1 = math.sqrt(float(np.dot(swarm.pbest[i] - swarm.x[i], swarm.pbest[i] - swarm.x[i]))) / diagonal
-        d2 = math.sqrt(float(np.dot(swarm.gbest - swarm.x[i], swarm.gbest - swarm.x[i]))) / diagonal
+        d1 = exact.norm(swarm.pbest[i] - swarm.x[i]) / diagonal
+        d2 = exact.norm(swarm.gbest - swarm.x[i]) / diagonal
         edges = self.settings.distance_edges
         return bisect.bisect_right(edges, d1) * (len(edges) + 1) + bisect.bisect_right(edges, d2)
 

@@ -12,6 +12,8 @@ Every function takes the caller's Generator; none keeps state.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 POLICIES = ("epsilon_greedy", "epsilon_soft", "softmax")
@@ -55,7 +57,8 @@ def softmax_probabilities(q_values: np.ndarray, tau: float, mask: np.ndarray | N
         raise ValueError(f"tau must be > 0, got {tau}")
     allowed = _allowed(q_values, mask)
     logits = q_values[allowed] / tau
-    weights = np.exp(logits - logits.max())  # shifted: exp never overflows
+    # shifted: exp never overflows; math.exp, not np.exp, whose SIMD kernel (AVX-512) depends on the CPU
+    weights = np.array([math.exp(v) for v in (logits - logits.max()).tolist()])
     probabilities = np.zeros(len(q_values))
     probabilities[allowed] = weights / weights.sum()
     return probabilities

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
+from robosoccer import exact
 from robosoccer.perception.ball_track import Sighting
 from robosoccer.sim.field import BALL_DIAMETER_M
 from robosoccer.sim.nao import Nao
@@ -126,8 +127,8 @@ class HeadCamera:
         head_rot = np.array(self.client.getMatrixFromQuaternion(head_orn)).reshape(3, 3)
         c, s = math.cos(mount.pitch_down_rad), math.sin(mount.pitch_down_rad)
         pitch = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])  # rotate forward down about y
-        rotation = head_rot @ pitch
-        position = head_pos + head_rot @ np.array([mount.forward_m, 0.0, mount.up_m])
+        rotation = exact.matmul(head_rot, pitch)
+        position = head_pos + exact.matvec(head_rot, [mount.forward_m, 0.0, mount.up_m])
         return position, rotation
 
     def render(self, mount: CameraMount = CAMERA_TOP, window: Window | None = None) -> np.ndarray:
@@ -158,7 +159,7 @@ class HeadCamera:
             return False
         position, rotation = pose
         ball = self.client.getBasePositionAndOrientation(self.ball_body_id)[0]
-        forward, left, up = rotation.T @ (np.asarray(ball) - position)
+        forward, left, up = exact.matvec(rotation.T, np.asarray(ball) - position)
         sin_h, cos_h, sin_v, cos_v = self._view_edges
         margin = BALL_DIAMETER_M / 2 + VIEW_MARGIN_M
         # signed distances beyond the near, right, left, bottom and top planes (not the far one: the
@@ -266,8 +267,8 @@ class HeadCamera:
         # Pixel -> ray in the camera frame (forward, left, up), then into the world.
         left = -(column - (self.width_px - 1) / 2) / self.focal_px
         up = -(row - (self.height_px - 1) / 2) / self.focal_px
-        ray = rotation @ np.array([1.0, left, up])
-        ray /= np.linalg.norm(ray)
+        ray = exact.matvec(rotation, [1.0, left, up])
+        ray /= exact.norm(ray)
         if blob.on_border:
             if ray[2] > -1e-3:
                 return None  # a cut blob at or above the horizon: no ground point to meet

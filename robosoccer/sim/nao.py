@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
+from robosoccer import exact
 from robosoccer.resources import data_dir
 
 URDF_PATH: Path = data_dir("urdf") / "nao.urdf"
@@ -310,7 +311,7 @@ class Nao:
                 half = np.array(shape[3]) / 2.0
                 signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
                 rot = np.array(self.client.getMatrixFromQuaternion(shape[6])).reshape(3, 3)
-                corners = np.array(shape[5]) + (signs * half) @ rot.T
+                corners = np.array(shape[5]) + exact.matmul(signs * half, rot.T)
                 boxes.append((foot, np.array(shape[5]), corners))
         if not boxes:
             raise ValueError(f"{URDF_PATH}: the feet have no box collision shapes")
@@ -332,7 +333,7 @@ class Nao:
         for foot, _, corners in self._foot_boxes:
             pos, orn = frames[foot][0], frames[foot][1]
             rot = np.array(self.client.getMatrixFromQuaternion(orn)).reshape(3, 3)
-            lowest = min(lowest, float((np.array(pos) + corners @ rot.T)[:, 2].min()))
+            lowest = min(lowest, float((np.array(pos) + exact.matmul(corners, rot.T))[:, 2].min()))
         return lowest
 
     def _full_pose(self, pose: np.ndarray) -> list[float]:
@@ -535,7 +536,7 @@ class Nao:
         states = self.client.getLinkStates(self.body_id, self._link_ids, computeForwardKinematics=1)
         base = self.client.getBasePositionAndOrientation(self.body_id)[0]
         positions = np.array([base, *[s[0] for s in states]])
-        return self._masses_kg @ positions / self.total_mass_kg
+        return exact.weighted_sum(self._masses_kg, positions) / self.total_mass_kg
 
     def centre_of_mass_state(self) -> tuple[np.ndarray, np.ndarray]:
         """World position (m) and velocity (m/s) of the whole robot's centre of mass, from one read."""
@@ -546,7 +547,8 @@ class Nao:
         base_velocity = self.client.getBaseVelocity(self.body_id)[0]
         positions = np.array([base_position, *[s[0] for s in states]])
         velocities = np.array([base_velocity, *[s[6] for s in states]])
-        return self._masses_kg @ positions / self.total_mass_kg, self._masses_kg @ velocities / self.total_mass_kg
+        return (exact.weighted_sum(self._masses_kg, positions) / self.total_mass_kg,
+                exact.weighted_sum(self._masses_kg, velocities) / self.total_mass_kg)
 
     def sole_rectangle_xy(self, foot: str) -> tuple[float, float, float, float]:
         """(min x, max x, min y, max y) in metres of the ``foot`` link's sole box ('l_foot' or 'r_foot'),

@@ -26,12 +26,13 @@ from pathlib import Path
 
 import numpy as np
 
+from robosoccer import exact
 from robosoccer.learning.rspso import RSPSO, STANDARD_PSO, RSPSOSettings, pso
 from robosoccer.train.drill import episode_seed
 
 
 def sphere(x: np.ndarray) -> float:
-    return float(np.dot(x, x))
+    return exact.dot(x, x)
 
 
 def rosenbrock(x: np.ndarray) -> float:
@@ -39,13 +40,13 @@ def rosenbrock(x: np.ndarray) -> float:
 
 
 def rastrigin(x: np.ndarray) -> float:
-    return float(10.0 * len(x) + np.sum(x ** 2 - 10.0 * np.cos(2.0 * math.pi * x)))
+    return 10.0 * len(x) + math.fsum(v * v - 10.0 * math.cos(2.0 * math.pi * v) for v in np.asarray(x).tolist())
 
 
 def ackley(x: np.ndarray) -> float:
     n = len(x)
-    return float(-20.0 * math.exp(-0.2 * math.sqrt(np.dot(x, x) / n))
-                 - math.exp(np.sum(np.cos(2.0 * math.pi * x)) / n) + 20.0 + math.e)
+    return float(-20.0 * math.exp(-0.2 * math.sqrt(exact.dot(x, x) / n))
+                 - math.exp(math.fsum(math.cos(2.0 * math.pi * v) for v in np.asarray(x).tolist()) / n) + 20.0 + math.e)
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from robosoccer import exact
 from robosoccer.sim.field import BALL_RADIUS_M
 from robosoccer.sim.motions import Keyframe, Motion, load_motion, mirror
 from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE
@@ -146,8 +147,8 @@ def check_roll(trace: Trace, side: str) -> SkillOutcome:
     """Ball-clearing check; the trace must start with the ball where ``place_ball_for_roll`` put it."""
     _side(side)
     facing = _facing_xy(trace.torso_rpy[0][2])
-    ball_push_m = float(np.dot(np.asarray(trace.ball_xyz[-1][:2]) - trace.ball_xyz[0][:2], facing))
-    sweep_m = float(np.dot(np.asarray(trace.torso_xyz[-1][:2]) - trace.torso_xyz[0][:2], facing))
+    ball_push_m = exact.dot(np.asarray(trace.ball_xyz[-1][:2]) - trace.ball_xyz[0][:2], facing)
+    sweep_m = exact.dot(np.asarray(trace.torso_xyz[-1][:2]) - trace.torso_xyz[0][:2], facing)
     figures = {"ball_push_m": ball_push_m, "sweep_m": sweep_m, "ball_touched": float(trace.ball_touched)}
     if trace.posture[0] != (LYING_LEFT if side == "left" else LYING_RIGHT):
         return SkillOutcome(False, figures, f"roll_{side} must start lying on the {side} side, not {trace.posture[0]}")
