@@ -1,5 +1,5 @@
 """Self-play: the league and its Elo ratings, a small run end to end, the same league on any backend,
-and a killed or interrupted run resuming to the league it would have had."""
+a killed or interrupted run resuming to the league it would have had, and a killed worker costing nothing."""
 
 import json
 import signal
@@ -146,6 +146,26 @@ def test_killed_and_interrupted_runs_resume_to_the_league_they_would_have_had(tm
     assert not (stopped / "league.md").exists()
     selfplay(stopped)
     same_league(whole, stopped)
+
+
+@pytest.mark.slow
+@SHARED_RUN
+def test_self_play_survives_a_killed_worker_with_the_league_of_an_uninterrupted_run(
+        monkeypatch, tmp_path, capfd, two_worker_run):
+    import robosoccer.train.selfplay as selfplay
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.backends import LocalBackend
+    from tests.test_worker_loss import killing
+
+    mark = killing(monkeypatch, tmp_path, selfplay, "run_duel_job")
+    backend = LocalBackend(2)
+    try:
+        summary = selfplay.run_selfplay(load_yaml(SMALL, SelfPlayConfig), tmp_path / "run", backend, progress=False)
+    finally:
+        backend.close()
+    assert mark.exists() and not summary.interrupted
+    assert "worker process died" in capfd.readouterr().err
+    same_league(two_worker_run[0], tmp_path / "run")
 
 
 def _scalars(accumulator, run: Path, tag: str):

@@ -8,10 +8,12 @@ the jobs.
 - ``LocalBackend(1)``: in this process, one job after the other.
 - ``LocalBackend(n)``: ``n`` worker processes (``concurrent.futures``); workers ignore SIGINT, so a
   Ctrl-C reaches only the main process, which decides when to stop, and they exit when the main process
-  dies (a SIGKILL leaves no orphans behind, blocked for ever on their job queue).
+  dies (a SIGKILL leaves no orphans behind, blocked for ever on their job queue). A worker that dies
+  is replaced and its jobs run again (``robosoccer.train.pool``), with a warning line.
 - ``RayBackend(address, n)``: ``address`` "local" starts a Ray instance on this machine with ``n`` CPUs;
   "auto" or "HOST:PORT" / "ray://HOST:PORT" joins a running cluster (each job takes one CPU there).
-  The jobs carry their policies as bytes, so workers on other machines need only the package.
+  The jobs carry their policies as bytes, so workers on other machines need only the package. A task
+  whose worker dies is run again (``max_retries``), as Ray does for lost tasks.
 """
 
 from __future__ import annotations
@@ -21,8 +23,11 @@ import signal
 import threading
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from typing import Any
+
+from robosoccer.train.pool import MAX_LOSSES, WorkerPool
+
+TASK_RETRIES = MAX_LOSSES  # a Ray task whose worker dies runs again, up to this many times
 
 
 class BackendError(ValueError):
@@ -46,9 +51,9 @@ class LocalBackend:
         if workers < 1:
             raise BackendError(f"workers must be at least 1, got {workers}")
         self.workers = workers
-        self._pool: ProcessPoolExecutor | None = None
+        self._pool: WorkerPool | None = None
         if workers > 1:
-            self._pool = ProcessPoolExecutor(max_workers=workers, initializer=_init_worker)
+            self._pool = WorkerPool(workers, initializer=_init_worker)
 
     @property
     def name(self) -> str:
@@ -57,11 +62,11 @@ class LocalBackend:
     def map(self, function: Callable[[Any], Any], jobs: Sequence[Any]) -> list[Any]:
         if self._pool is None:
             return [function(job) for job in jobs]
-        return list(self._pool.map(function, jobs))
+        return self._pool.run(function, jobs)
 
     def close(self) -> None:
         if self._pool is not None:
-            self._pool.shutdown(cancel_futures=True)
+            self._pool.close()
             self._pool = None
 
 
@@ -94,7 +99,7 @@ class RayBackend:
     def map(self, function: Callable[[Any], Any], jobs: Sequence[Any]) -> list[Any]:
         remote = self._remote.get(function)
         if remote is None:
-            remote = self._remote[function] = self._ray.remote(num_cpus=1)(function)
+            remote = self._remote[function] = self._ray.remote(num_cpus=1, max_retries=TASK_RETRIES)(function)
         return self._ray.get([remote.remote(job) for job in jobs])
 
     def close(self) -> None:

@@ -25,7 +25,6 @@ import csv
 import itertools
 import json
 import time
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -37,7 +36,8 @@ from robosoccer.config import Claes2009Config, KickTrainConfig, validate
 from robosoccer.learning.replications import mean_interval
 from robosoccer.train.drill import episode_seed
 from robosoccer.train.plots import moving_average
-from robosoccer.train.runs import claim_experiment_dir, record_timing
+from robosoccer.train.pool import WorkerPool
+from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
 
 
 @dataclass(frozen=True)
@@ -110,14 +110,12 @@ def run_jobs(jobs: list[RunJob], workers: int, progress: bool) -> int:
                 bar.set_postfix_str(run_job(job))
                 bar.update(1)
             return len(pending)
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            running: dict[Future, RunJob] = {pool.submit(run_job, job): job for job in pending}
-            while running:
-                finished, _ = wait(running, return_when=FIRST_COMPLETED)
-                for future in finished:
-                    running.pop(future)
-                    bar.set_postfix_str(future.result())  # a failed run stops the grid with its error
-                    bar.update(1)
+        def done(_job: RunJob, name: str) -> None:
+            bar.set_postfix_str(name)
+            bar.update(1)
+
+        with WorkerPool(workers) as pool:  # a failed run stops the grid with its error
+            pool.run(run_job, pending, done)
         return len(pending)
     finally:
         bar.close()
@@ -169,6 +167,7 @@ def summarise(config: Claes2009Config, out: Path, jobs: list[RunJob]) -> dict[st
             for name, cell_jobs in by_cell.items()}
 
 
+@one_run_at_a_time
 def run_experiment(config: Claes2009Config, out: str | Path, workers: int = 1, progress: bool = True,
                    command: str = "robosoccer experiment claes2009") -> Path:
     """Run (or resume) the grid in ``out`` and write the report; returns the report's path."""

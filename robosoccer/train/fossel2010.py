@@ -21,7 +21,6 @@ import csv
 import json
 import time
 from collections import Counter
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -30,7 +29,8 @@ import numpy as np
 
 from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import Fossel2010Config, KeeperTrainConfig, validate
-from robosoccer.train.runs import claim_experiment_dir, record_timing
+from robosoccer.train.pool import WorkerPool
+from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
@@ -169,17 +169,13 @@ def run_jobs(trainings: list[Job], evaluations: dict[str, list[Job]], workers: i
                 bar.update(job.units)
                 queue += waiting.pop(job.name, [])
             return total
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            running: dict[Future, Job] = {pool.submit(run_job, j): j for j in pending_trainings + ready}
-            while running:
-                finished, _ = wait(running, return_when=FIRST_COMPLETED)
-                for future in finished:
-                    job = running.pop(future)
-                    future.result()  # a failed job stops the experiment with its error
-                    bar.update(job.units)
-                    bar.set_postfix_str(job.name)
-                    for follower in waiting.pop(job.name, []):
-                        running[pool.submit(run_job, follower)] = follower
+        def done(job: Job, _result) -> list[Job]:
+            bar.update(job.units)
+            bar.set_postfix_str(job.name)
+            return waiting.pop(job.name, [])  # the evaluations this training was waiting for
+
+        with WorkerPool(workers) as pool:  # a failed job stops the experiment with its error
+            pool.run(run_job, pending_trainings + ready, done)
         return total
     finally:
         bar.close()
@@ -238,6 +234,7 @@ def summarise(config: Fossel2010Config, out: Path) -> dict[str, Any]:
     return {"compare": compare, "evaluation": evaluation, "training": training, "seeds": _seeds(config.seed)}
 
 
+@one_run_at_a_time
 def run_fossel2010(config: Fossel2010Config, out: str | Path, workers: int = 1, progress: bool = True,
                    command: str = "robosoccer experiment fossel2010") -> Path:
     """Run (or resume) the experiment into ``out``; returns the report's path."""

@@ -27,7 +27,7 @@ from robosoccer.config import KeeperTrainConfig
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.rules.shots import draw_shot, shot_rng
 from robosoccer.train.drill import ShotResult, play_shot
-from robosoccer.train.runs import RunDirError, read_rows, stop_on_sigint
+from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
 
 CSV_FIELDS = ("episode", "outcome", "reward", "conceded", "goals_so_far", "decisions", "time_s", "keeper_fallen",
               "on_target", "start_x_m", "start_y_m", "target_y_m", "speed_mps", "cumulated_q", "epsilon")
@@ -133,6 +133,7 @@ def _write_validation_csv(run_dir: Path, record: Record) -> None:
     write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
 
 
+@one_run_at_a_time
 def train_keeper(
     config: KeeperTrainConfig,
     run_dir: str | Path,

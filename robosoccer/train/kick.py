@@ -38,7 +38,7 @@ from robosoccer.config import KickTrainConfig
 from robosoccer.envs.kick import TERMS, KickEnv
 from robosoccer.learning.qtable import QTable, QTableError
 from robosoccer.train.drill import episode_seed
-from robosoccer.train.runs import RunDirError, read_rows, stop_on_sigint
+from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
 
 CSV_FIELDS = ("episode", "reward", "steps", "outcome", "ball_top_speed_mps", "ball_distance_m", "straightness",
               *(f"reward_{term}" for term in TERMS), "epsilon", "goals_so_far", "falls_so_far", "states")
@@ -135,6 +135,7 @@ def _validate(learner: KickLearner, env: KickEnv, config: KickTrainConfig, recor
     write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
 
 
+@one_run_at_a_time
 def train_kick(
     config: KickTrainConfig,
     run_dir: str | Path,

@@ -23,7 +23,6 @@ import json
 import math
 import time
 from collections import Counter
-from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,7 +31,8 @@ import numpy as np
 
 from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import Rspso2020Config, validate
-from robosoccer.train.runs import claim_experiment_dir, record_timing
+from robosoccer.train.pool import WorkerPool
+from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
 from robosoccer.train.stats import wilson_interval
 
 PAPER_SUCCESS = {0.15: 1.0, 1.5: 0.75}  # seed 000, section 4: "almost all" at 15 cm, 75% at 1.5 m
@@ -213,15 +213,12 @@ def run_jobs(jobs: list[Job], workers: int, progress: bool) -> int:
                 bar.update(1)
                 bar.set_postfix_str(job.name)
             return duels
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            running: dict[Future, Job] = {pool.submit(run_job, j): j for j in pending}
-            while running:
-                finished, _ = wait(running, return_when=FIRST_COMPLETED)
-                for future in finished:
-                    job = running.pop(future)
-                    future.result()  # a failed job stops the experiment with its error
-                    bar.update(1)
-                    bar.set_postfix_str(job.name)
+        def done(job: Job, _result) -> None:
+            bar.update(1)
+            bar.set_postfix_str(job.name)
+
+        with WorkerPool(workers) as pool:  # a failed job stops the experiment with its error
+            pool.run(run_job, pending, done)
         return duels
     finally:
         bar.close()
@@ -258,6 +255,7 @@ def summarise(config: Rspso2020Config, jobs: list[Job]) -> dict[str, Any]:
             "paper": {str(d): rate for d, rate in PAPER_SUCCESS.items()}}
 
 
+@one_run_at_a_time
 def run_rspso2020(config: Rspso2020Config, out: str | Path, workers: int = 1, progress: bool = True,
                   command: str = "robosoccer experiment rspso2020") -> Path:
     """Run (or resume) the experiment into ``out``; returns the report's path."""

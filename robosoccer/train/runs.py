@@ -1,11 +1,15 @@
-"""What every resumable training run shares: its errors, its CSV on resume, and a gentle Ctrl-C."""
+"""What every resumable training run shares: its errors, its lock, its CSV on resume, and a gentle Ctrl-C."""
 
 from __future__ import annotations
 
 import csv
+import fcntl
+import functools
 import json
+import os
 import signal
 import threading
+from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -17,6 +21,46 @@ from robosoccer.agents.policy_files import write_atomically
 
 class RunDirError(ValueError):
     """A run directory that holds another run; the message says what to do."""
+
+
+LOCK_FILE = ".lock"
+
+
+@contextmanager
+def run_dir_lock(out: str | Path):
+    """Hold ``out``'s lock (``out/.lock``) while a run writes there: a run of another process on the same
+    directory is refused at once with a RunDirError instead of interleaving its files. A POSIX record
+    lock (``fcntl.lockf``), not ``flock``: it belongs to this process alone (worker processes forked
+    while it is held do not keep it after the run), and goes when the process does, however it ends."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    handle = (out / LOCK_FILE).open("a+")
+    try:
+        fcntl.lockf(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:  # EAGAIN or EACCES: another process holds it
+        handle.seek(0)
+        holder = handle.read().strip() or "another process"
+        handle.close()
+        raise RunDirError(f"{out} is in use by another run ({holder}): wait for it to end or pick another "
+                          "--out directory") from None
+    handle.truncate(0)
+    handle.write(f"pid {os.getpid()}\n")
+    handle.flush()
+    try:
+        yield out
+    finally:
+        handle.close()  # closing the file releases the lock
+
+
+def one_run_at_a_time(run: Callable) -> Callable:
+    """For ``run(config, out, ...)``: the call holds ``out``'s lock (``run_dir_lock``)."""
+
+    @functools.wraps(run)
+    def locked(config, out, *args, **kwargs):
+        with run_dir_lock(out):
+            return run(config, out, *args, **kwargs)
+
+    return locked
 
 
 def claim_experiment_dir(out: str | Path, config, workers: int) -> Path:

@@ -37,7 +37,7 @@ from robosoccer.config import SelfPlayConfig
 from robosoccer.train.backends import LocalBackend, RayBackend
 from robosoccer.train.duel_jobs import LEARNERS, SUFFIX, DuelJob, close_envs, learner_spec, run_duel_job
 from robosoccer.train.league import ROLES, League, Member
-from robosoccer.train.runs import RunDirError, read_rows, stop_on_sigint
+from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
 
 EPISODE_FIELDS = ("phase", "batch", "duel", "learning", "striker", "keeper", "seed", "outcome", "learner_reward")
 EVALUATION_FIELDS = ("phase", "striker", "keeper", "seed", "outcome")
@@ -306,6 +306,7 @@ def claim_run_dir(config: SelfPlayConfig, out: str | Path) -> Path:
     return out
 
 
+@one_run_at_a_time
 def run_selfplay(config: SelfPlayConfig, out: str | Path, backend: LocalBackend | RayBackend,
                  progress: bool = True) -> SelfPlaySummary:
     """Run (or resume) self-play in ``out`` on ``backend``."""
