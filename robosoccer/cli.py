@@ -244,11 +244,17 @@ def _finish_recording(recorder, result, args: argparse.Namespace) -> None:
 
     if recorder is not None:
         path = recorder.finish(result.to_dict())
-        print(f"replay: {path} (check it: robosoccer replay verify {path}; watch it: robosoccer replay export "
-              f"{path} -o {path.with_suffix('.gif')})")
+        if recorder.error is None:
+            print(f"replay: {path} (check it: robosoccer replay verify {path}; watch it: robosoccer replay "
+                  f"export {path} -o {path.with_suffix('.gif')})")
     if args.json:
         write_atomically(Path(args.json), (json.dumps(result.to_dict(), indent=1) + "\n").encode())
         print(f"result: {args.json}")
+    if recorder is not None and recorder.error is not None:
+        kept = recorder.duels_kept
+        raise ConfigError(f"the replay could not be written ({recorder.error.strerror or recorder.error}): "
+                          f"{path} keeps its {kept} complete duel{'' if kept == 1 else 's'} (robosoccer replay "
+                          f"info --partial {path})")
 
 
 def _play(args: argparse.Namespace) -> int:
@@ -288,7 +294,7 @@ def _play(args: argparse.Namespace) -> int:
         _finish_recording(recorder, result, args)
         recorder = None
     finally:
-        if recorder is not None:  # interrupted: keep what was recorded
+        if recorder is not None and recorder.error is None:  # interrupted: keep what was recorded
             print(f"replay (interrupted): {recorder.abort()}", file=sys.stderr)
         env.close()
     return 0
@@ -337,7 +343,7 @@ def _shootout(args: argparse.Namespace) -> int:
         _finish_recording(recorder, result, args)
         recorder = None
     finally:
-        if recorder is not None:
+        if recorder is not None and recorder.error is None:
             print(f"replay (interrupted): {recorder.abort()}", file=sys.stderr)
         env.close()
     return 0

@@ -8,6 +8,10 @@
 Frames are buffered and written as one chunk every ``chunk_frames`` frames and at the end of every
 duel, so an interrupted recording loses at most the frames since its last chunk. ``abort`` writes the
 buffered frames and leaves the ``.partial`` file (loadable with ``allow_partial``).
+
+A write that fails (a full disk: ``ENOSPC``) does not stop the match: the recorder keeps the error in
+``error``, stops recording and leaves the ``.partial`` file, where every duel it finished writing
+(``duels_kept``) stays readable with ``allow_partial``; ``finish`` then returns that file's path.
 """
 
 from __future__ import annotations
@@ -68,12 +72,13 @@ class ReplayRecorder:
         self.env = env
         self.chunk_frames = chunk_frames
         self.writer = ZipAppender(Path(path))
+        self.error: OSError | None = None  # the write that failed; nothing is written after it
+        self.duels_kept = 0  # duels whose end is written
         header = {"format": FORMAT, "version": VERSION,
                   "created_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
                   "env_config": env.config.model_dump(mode="json"), "action_mode": env.action_mode,
                   "max_cycles": env.max_cycles, "control_hz": env.config.control_hz, "chunk_frames": chunk_frames,
                   "match": jsonable(match or {})}
-        self.writer.add(HEADER, json_bytes(header))
         self.duel = -1
         self._labels: dict[str, Any] = {}
         self._frames: list[dict[str, Any]] = []
@@ -83,14 +88,28 @@ class ReplayRecorder:
         self._touches_seen = 0
         self._in_duel = False
         env.observers.append(self)
+        self._add(HEADER, json_bytes(header))
+
+    def _add(self, name: str, data: bytes) -> None:
+        if self.error is not None:
+            return
+        try:
+            self.writer.add(name, data)
+        except OSError as error:  # a full disk, say: the match goes on unrecorded
+            self.error = error
+            self._in_duel = False
+            self.detach()
 
     # --- what the match tells the recorder -----------------------------------------------------
     def label_next_duel(self, **labels: Any) -> None:
         """Names for the next duel's start record (the policies, a shootout's round and side)."""
-        self._labels = jsonable(labels)
+        if self.error is None:
+            self._labels = jsonable(labels)
 
     def note_decision(self, agent: str, decision: dict[str, Any]) -> None:
         """What ``agent`` chose before the coming step, and why (stored with the frame that step makes)."""
+        if self.error is not None:
+            return
         self._notes["decisions"].append({"frame": self._frame + 1 if self._in_duel else 0, "agent": agent,
                                          "decision": jsonable(decision)})
 
@@ -103,7 +122,7 @@ class ReplayRecorder:
         self._in_duel = True
         start = {"index": self.duel, "seed": seed, "options": jsonable(options or {}), **self._labels}
         self._labels = {}
-        self.writer.add(duel_name(self.duel), json_bytes(start))
+        self._add(duel_name(self.duel), json_bytes(start))
         self._add_frame(env, None)
 
     def on_step(self, env, actions: dict[str, Any]) -> None:
@@ -145,24 +164,26 @@ class ReplayRecorder:
         arrays["frame"] = arrays["frame"].astype(np.int64)
         arrays["acted"] = arrays["acted"].astype(bool)
         arrays_name, notes_name = chunk_names(self.duel, self._chunk)
-        self.writer.add(arrays_name, npz_bytes(arrays))
-        self.writer.add(notes_name, json_bytes(self._notes))
+        self._add(arrays_name, npz_bytes(arrays))
+        self._add(notes_name, json_bytes(self._notes))
         self._frames = []
         self._notes = {"events": [], "decisions": []}
         self._chunk += 1
 
     def _end_duel(self, end: dict[str, Any]) -> None:
         self._write_chunk()
-        self.writer.add(end_name(self.duel), json_bytes(jsonable(end)))
+        self._add(end_name(self.duel), json_bytes(jsonable(end)))
+        self.duels_kept += self.error is None
         self._in_duel = False
 
     def finish(self, match_result: dict[str, Any] | None = None) -> Path:
-        """Write the match result and move the file into place; returns its path."""
+        """Write the match result and move the file into place; returns its path (the ``.partial``
+        file's if a write failed: see ``error``)."""
         if self._in_duel:
             self._end_duel({"outcome": None, "abandoned": True, "cycles": self.env.cycles})
-        self.writer.add(MATCH, json_bytes(jsonable(match_result or {})))
+        self._add(MATCH, json_bytes(jsonable(match_result or {})))
         self.detach()
-        return self.writer.finish()
+        return self.writer.path if self.error is not None else self.writer.finish()
 
     def abort(self) -> Path:
         """Keep what was recorded (the buffered frames as a last chunk) in the ``.partial`` file."""
