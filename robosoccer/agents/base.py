@@ -9,7 +9,10 @@ from gymnasium import spaces
 
 
 class Policy(Protocol):
-    """A policy for one agent of the penalty duel. Policies live outside the env."""
+    """A policy for one agent of the penalty duel. Policies live outside the env (docs/policies.md).
+
+    Optional members: ``action_mode`` ("skill" or "joint", None: either), ``explain()`` (a JSON-able dict
+    on the last decision, stored in replays) and ``end_episode(reward)`` (the duel's final reward)."""
 
     name: str
 
@@ -17,7 +20,7 @@ class Policy(Protocol):
         """Start a new duel; ``rng`` is the only source of randomness the policy may use."""
 
     def act(self, observation: np.ndarray, info: dict[str, Any]) -> np.ndarray:
-        """The action for this control step."""
+        """The action for this control step (in skill mode: an int for the keeper, the set-up for the striker)."""
 
 
 class RandomPolicy:

@@ -98,15 +98,26 @@ def _entry(name: str, agent: str) -> PolicyEntry:
     return entry
 
 
-def action_mode_for(striker: str, keeper: str) -> str:
-    """The env action mode both named policies can play in (joint if neither cares)."""
-    modes = {_entry(striker, STRIKER).action_mode, _entry(keeper, KEEPER).action_mode} - {None}
+def _mode(policy: str | Policy, agent: str) -> str | None:
+    """The action mode a named policy or a policy object needs (its ``action_mode``; None: either)."""
+    return _entry(policy, agent).action_mode if isinstance(policy, str) else getattr(policy, "action_mode", None)
+
+
+def _label(policy: str | Policy) -> str:
+    return repr(policy) if isinstance(policy, str) else repr(getattr(policy, "name", type(policy).__name__))
+
+
+def action_mode_for(striker: str | Policy, keeper: str | Policy, default: str = "joint") -> str:
+    """The env action mode both policies (names or policy objects) can play in (``default`` if neither
+    cares)."""
+    wanted = {"striker": _mode(striker, STRIKER), "keeper": _mode(keeper, KEEPER)}
+    modes = set(wanted.values()) - {None}
     if len(modes) > 1:
         raise UnknownPolicyError(
-            f"striker {striker!r} needs action mode {POLICIES[striker].action_mode!r} but keeper {keeper!r} "
-            f"needs {POLICIES[keeper].action_mode!r}: pick two policies of one mode"
+            f"striker {_label(striker)} needs action mode {wanted['striker']!r} but keeper {_label(keeper)} "
+            f"needs {wanted['keeper']!r}: pick two policies of one mode"
         )
-    return modes.pop() if modes else "joint"
+    return modes.pop() if modes else default
 
 
 def make_policy(name: str, env: PenaltyEnv, agent: str) -> Policy:
