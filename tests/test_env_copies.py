@@ -1,6 +1,7 @@
 """Envs own their PyBullet world. Pickling one gives a fresh env of the same config with a world of its
 own (the running state is not carried over), so the standard vectorisers work: SuperSuit's PettingZoo path
-to SB3 on 0 and 2 worker processes, Gymnasium's AsyncVectorEnv (spawned workers) of the single-agent view.
+to SB3 on 0 and 2 worker processes, Gymnasium's AsyncVectorEnv and SB3's SubprocVecEnv (spawned workers) of
+the single-agent view.
 Copying is refused with a clear error (a copy would share the world, and its end would disconnect the
 original's); closing twice is safe; 16 envs stepped in turn stay independent."""
 
@@ -88,6 +89,22 @@ def test_async_vector_env_of_the_single_agent_duel_in_spawned_workers():
     for _ in range(3):
         observations, rewards, terminated, truncated, _ = vector.step(np.array([0, 0]))
     assert np.array_equal(observations[0], observations[1])
+    vector.close()
+    duel.close()
+
+
+@pytest.mark.slow
+def test_sb3s_subproc_vec_env_of_the_single_agent_duel_in_spawned_workers():
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    duel = SingleAgentDuel("keeper", action_mode="skill", max_cycles=60)
+    vector = SubprocVecEnv([lambda: duel] * 2, start_method="spawn")  # each worker unpickles it
+    vector.seed(5)  # worker i: seed 5 + i
+    observations = vector.reset()
+    for i in range(2):  # each a duel of the original's config, as the original plays it from that seed
+        assert np.array_equal(observations[i], duel.reset(seed=5 + i)[0])
+    observations, rewards, dones, _ = vector.step(np.array([0, 0]))
+    assert observations.shape == (2, *duel.observation_space.shape) and not dones.any()
     vector.close()
     duel.close()
 
