@@ -8,6 +8,7 @@ product fails loudly, not only by a hash."""
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -79,3 +80,20 @@ def test_the_exact_products_are_numpys_products_rounded_once():
     assert exact.norm([3.0, 4.0]) == 5.0
     terms = [1e16, 1.0, -1e16, 1.0]  # any order of summation: the correctly rounded 2.0
     assert exact.dot(terms, [1.0] * 4) == exact.dot(terms[::-1], [1.0] * 4) == 2.0
+
+
+# Where a BLAS product is fine: offline fits whose results are committed, and robosoccer.exact's docstring.
+BLAS_ALLOWED = {"robosoccer/exact.py", "robosoccer/rules/kick_model.py", "robosoccer/train/kick_calibration.py"}
+BLAS_CALL = re.compile(r"\S\s+@\s+\S|\bnp\.(dot|matmul|einsum|inner|vdot|tensordot|linalg)\b|(?<!exact)\.dot\("
+                       r"|\btorch\.(mm|matmul)\b")
+
+
+def test_no_module_on_the_way_to_observations_takes_a_blas_product():
+    found = []
+    for path in sorted((ROOT / "robosoccer").rglob("*.py")):
+        name = str(path.relative_to(ROOT))
+        for number, line in enumerate(path.read_text().splitlines(), start=1):
+            code = line.split("#", 1)[0]
+            if name not in BLAS_ALLOWED and BLAS_CALL.search(code):
+                found.append(f"{name}:{number}: {line.strip()}")
+    assert not found, "use robosoccer.exact instead:\n" + "\n".join(found)
