@@ -1,12 +1,12 @@
 """``robosoccer bench --against REV``: evaluation duels per core-second, this code against commit REV.
 
-REV's files are taken out of git into a temporary folder, and for every pairing the same duels (the
-same seeds; for keeper drills the same fossel2010 evaluation shots) are played by REV's code and by
-this code in turn, each in a fresh process of this interpreter, so the machine's slow minutes fall on
-both alike. A side's figure is its duels divided by the CPU seconds its process spent playing them
-(``time.process_time``, set-up and one warm-up duel left out). The worker uses only what both sides
-have (``PenaltyEnv``, ``make_policy``, ``play_duel``, ``shot_list``), so REV may be any commit since those
-existed.
+REV's files are taken out of the git clone the command runs in into a temporary folder, and for every
+pairing the same duels (the same seeds; for keeper drills the same fossel2010 evaluation shots) are
+played by REV's code and by this code (the installed package) in turn, each in a fresh process of this
+interpreter, so the machine's slow minutes fall on both alike. A side's figure is its duels divided by
+the CPU seconds its process spent playing them (``time.process_time``, set-up and one warm-up duel left
+out). The worker uses only what both sides have (``PenaltyEnv``, ``make_policy``, ``play_duel``,
+``shot_list``), so REV may be any commit since those existed.
 """
 
 from __future__ import annotations
@@ -22,9 +22,9 @@ from io import BytesIO
 from pathlib import Path
 from typing import Any
 
+import robosoccer
 from robosoccer.config import KEEPER_DRILL
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
 SKILL_STRIKERS = ("striker_scripted", "rspso_striker", "striker_q")
 SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn")
 # The issue's targets (issue 23): duels per core-second, this code over the commit before it.
@@ -56,7 +56,9 @@ for i, seed in enumerate(seeds):
     outcomes.append(play_duel(env, striker, keeper, seed, options=options(i)).outcome)
     simulated += env.scene.time_s
 cpu_s = time.process_time() - started
-print(json.dumps({"cpu_s": cpu_s, "simulated_s": simulated, "outcomes": outcomes, "root": spec["root"]}))
+import os, robosoccer
+package = os.path.dirname(os.path.abspath(robosoccer.__file__))
+print(json.dumps({"cpu_s": cpu_s, "simulated_s": simulated, "outcomes": outcomes, "package": package}))
 """
 
 
@@ -71,29 +73,39 @@ def pairings() -> list[tuple[str, str, str, dict[str, Any]]]:
     return duels + drills
 
 
-def export_revision(revision: str, into: Path) -> Path:
-    """REV's tracked files, unpacked under ``into``; raises BenchAgainstError without git or REV."""
+def _git(*args: str) -> bytes:
     try:
-        archive = subprocess.run(["git", "-C", str(REPO_ROOT), "archive", "--format=tar", revision],
-                                 capture_output=True, check=True).stdout
+        return subprocess.run(["git", *args], capture_output=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError) as error:
-        detail = getattr(error, "stderr", b"") or b""
-        raise BenchAgainstError(f"cannot take commit {revision!r} out of git in {REPO_ROOT}: "
-                                f"{detail.decode(errors='replace').strip() or error}") from None
+        detail = (getattr(error, "stderr", b"") or b"").decode(errors="replace").strip()
+        raise BenchAgainstError(f"git {' '.join(args)} failed in {os.getcwd()}: {detail or error} "
+                                "(run it inside a git clone of robosoccer)") from None
+
+
+def export_revision(revision: str, into: Path) -> Path:
+    """REV's tracked files of the clone around the working directory, unpacked under ``into``; raises
+    BenchAgainstError outside a clone or for an unknown REV."""
+    top = _git("rev-parse", "--show-toplevel").decode().strip()
+    archive = _git("-C", top, "archive", "--format=tar", revision)
     with tarfile.open(fileobj=BytesIO(archive)) as tar:
         tar.extractall(into, filter="data")
     return into
 
 
-def _play(root: Path, spec: dict[str, Any]) -> dict[str, Any]:
-    env = {**os.environ, "PYTHONPATH": str(root), "OMP_NUM_THREADS": "1"}
-    done = subprocess.run([sys.executable, "-c", WORKER, json.dumps({**spec, "root": str(root)})],
-                          capture_output=True, text=True, env=env, cwd=root)
+def _play(root: Path | None, spec: dict[str, Any]) -> dict[str, Any]:
+    """The duels of ``spec`` in a fresh process: of the code under ``root``, or of the installed package."""
+    env = {key: value for key, value in os.environ.items() if key != "PYTHONPATH"}
+    env["OMP_NUM_THREADS"] = "1"
+    if root is not None:
+        env["PYTHONPATH"] = str(root)
+    done = subprocess.run([sys.executable, "-c", WORKER, json.dumps(spec)], capture_output=True, text=True,
+                          env=env, cwd=root or tempfile.gettempdir())
     if done.returncode != 0:
-        raise RuntimeError(f"the duels under {root} failed:\n{done.stderr[-2000:]}")
+        raise RuntimeError(f"the duels of {root or 'this code'} failed:\n{done.stderr[-2000:]}")
     result = json.loads(done.stdout.strip().splitlines()[-1])
-    if Path(result["root"]) != root:
-        raise RuntimeError("the worker ran another checkout's code")
+    expected = (root / "robosoccer") if root is not None else Path(robosoccer.__file__).resolve().parent
+    if Path(result["package"]).resolve() != expected.resolve():
+        raise RuntimeError(f"the worker ran the code in {result['package']}, not {expected}")
     return result
 
 
@@ -110,7 +122,7 @@ def run(revision: str, duels: int, progress: Callable[[str], None] | None = None
                     "seeds": list(range(duels)), "drill": drill, "shot_seed": DRILL_SHOT_SEED,
                     "warm_up_seed": WARM_UP_SEED}
             say(f"{label}: {duels} duels with {revision}, then with this code")
-            old, new = _play(old_root, spec), _play(REPO_ROOT, spec)
+            old, new = _play(old_root, spec), _play(None, spec)
             rows.append({"pairing": label, "duels": duels,
                          "old_duels_per_core_s": duels / old["cpu_s"], "new_duels_per_core_s": duels / new["cpu_s"],
                          "old_simulated_s": old["simulated_s"], "new_simulated_s": new["simulated_s"],

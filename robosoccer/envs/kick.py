@@ -1,7 +1,7 @@
 """``robosoccer/Kick-v0``: Claes 2009's MDP for learning the shot, on the full dynamics.
 
-    import gymnasium, robosoccer.envs.kick
-    env = gymnasium.make("robosoccer/Kick-v0")            # or KickEnv(config=KickEnvConfig(...))
+    import gymnasium
+    env = gymnasium.make("robosoccer:robosoccer/Kick-v0")  # or KickEnv(config=KickEnvConfig(...))
 
 Set-up (``KickEnvConfig``): the ball on the centre spot, the robot 0.153 m behind it and 0.049 m to its
 right, facing the goal at negative x; ``reset`` plays the scripted kick's weight shift onto the right
@@ -34,6 +34,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
+from robosoccer import exact
 from robosoccer.config import KickEnvConfig
 from robosoccer.envs.kick_scene import LEG, STANCE_FOOT, KickScene
 from robosoccer.envs.render import render_view
@@ -69,6 +70,9 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         self.goal_centre = np.array([GOAL_LINE_X_M, 0.0])
         self.t = 0
         self.done = True
+
+    def _init_kwargs(self) -> dict[str, Any]:  # pickling gives a fresh env of this config (OwnsPhysicsWorld)
+        return {"config": self.config, "render_mode": self.render_mode}
 
     # --- episode -----------------------------------------------------------------------------------
     def reset(self, seed: int | None = None, options: dict | None = None):
@@ -153,7 +157,7 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         if np.hypot(*direction) < 1e-6:
             return 0.0
         wanted = self.goal_centre - np.array(self.scene.ball_start_xy)
-        return max(0.0, float(direction @ wanted / (np.linalg.norm(direction) * np.linalg.norm(wanted))))
+        return max(0.0, exact.dot(direction, wanted) / (exact.norm(direction) * exact.norm(wanted)))
 
     def _shot_value(self, direction: np.ndarray) -> float:
         return self.config.reward.speed_weight * self.scene.ball_top_speed_mps * self._straightness(direction)
@@ -208,5 +212,3 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
     def close(self) -> None:
         self.scene.close()
 
-
-gymnasium.register(id="robosoccer/Kick-v0", entry_point="robosoccer.envs.kick:KickEnv")

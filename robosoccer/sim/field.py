@@ -9,11 +9,11 @@ files from these constants and a test checks that the committed files match.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
+from robosoccer.resources import data_dir
 from robosoccer.sim.materials import CARPET_FRICTION, DEFAULT_MATERIALS, GOAL_FRAME_FRICTION, Materials
 
-URDF_DIR = Path(__file__).resolve().parents[2] / "urdf"
+URDF_DIR = data_dir("urdf")
 
 # RoboCup SPL rule book (field section): lengths in metres.
 FIELD_LENGTH_M = 9.0  # goal line to goal line

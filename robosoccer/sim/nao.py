@@ -16,10 +16,12 @@ from typing import Any
 import numpy as np
 import pybullet as p
 
+from robosoccer import exact
+from robosoccer.resources import data_dir
 from robosoccer.sim.field import BALL_CARPET_GROUP, ROBOT_CARPET_GROUP
 from robosoccer.sim.materials import DEFAULT_MATERIALS, Materials
 
-URDF_PATH: Path = Path(__file__).resolve().parents[2] / "urdf" / "nao.urdf"
+URDF_PATH: Path = data_dir("urdf") / "nao.urdf"
 # Bullet's collision groups 1 and 2 are its dynamic and static defaults (the ball, the goals); each robot
 # takes the next free bit of the 32-bit group below the carpets' (field.py), so a world holds up to 27.
 _FIRST_ROBOT_GROUP = 4
@@ -320,7 +322,7 @@ class Nao:
                 half = np.array(shape[3]) / 2.0
                 signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
                 rot = np.array(self.client.getMatrixFromQuaternion(shape[6])).reshape(3, 3)
-                corners = np.array(shape[5]) + (signs * half) @ rot.T
+                corners = np.array(shape[5]) + exact.matmul(signs * half, rot.T)
                 boxes.append((foot, np.array(shape[5]), corners))
         if not boxes:
             raise ValueError(f"{URDF_PATH}: the feet have no box collision shapes")
@@ -342,7 +344,7 @@ class Nao:
         for foot, _, corners in self._foot_boxes:
             pos, orn = frames[foot][0], frames[foot][1]
             rot = np.array(self.client.getMatrixFromQuaternion(orn)).reshape(3, 3)
-            lowest = min(lowest, float((np.array(pos) + corners @ rot.T)[:, 2].min()))
+            lowest = min(lowest, float((np.array(pos) + exact.matmul(corners, rot.T))[:, 2].min()))
         return lowest
 
     def _full_pose(self, pose: np.ndarray) -> list[float]:
@@ -551,7 +553,7 @@ class Nao:
         states = self.client.getLinkStates(self.body_id, self._link_ids, computeForwardKinematics=1)
         base = self.client.getBasePositionAndOrientation(self.body_id)[0]
         positions = np.array([base, *[s[0] for s in states]])
-        return self._masses_kg @ positions / self.total_mass_kg
+        return exact.weighted_sum(self._masses_kg, positions) / self.total_mass_kg
 
     def centre_of_mass_state(self) -> tuple[np.ndarray, np.ndarray]:
         """World position (m) and velocity (m/s) of the whole robot's centre of mass, from one read."""
@@ -562,7 +564,8 @@ class Nao:
         base_velocity = self.client.getBaseVelocity(self.body_id)[0]
         positions = np.array([base_position, *[s[0] for s in states]])
         velocities = np.array([base_velocity, *[s[6] for s in states]])
-        return self._masses_kg @ positions / self.total_mass_kg, self._masses_kg @ velocities / self.total_mass_kg
+        return (exact.weighted_sum(self._masses_kg, positions) / self.total_mass_kg,
+                exact.weighted_sum(self._masses_kg, velocities) / self.total_mass_kg)
 
     def sole_rectangle_xy(self, foot: str) -> tuple[float, float, float, float]:
         """(min x, max x, min y, max y) in metres of the ``foot`` link's sole box ('l_foot' or 'r_foot'),
