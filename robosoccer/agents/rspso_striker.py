@@ -78,6 +78,8 @@ class RSPSOStriker:
         self.use_keeper = use_keeper
         self.rng = np.random.default_rng(0)
         self.decision: dict[str, Any] | None = None
+        # faceable masks by (ball, candidate points): one search asks for the same ones hundreds of times
+        self._faceable: dict[tuple[bytes, bytes], np.ndarray] = {}
 
     def reset(self, rng: np.random.Generator) -> None:
         self.rng = rng
@@ -86,7 +88,10 @@ class RSPSOStriker:
     def target(self, ball_xy: np.ndarray, keeper_y: float | None, power: float) -> Target:
         """T for a shot at ``power``, among the goal-line points the striker can face from the ball."""
         def faceable(ys: np.ndarray) -> np.ndarray:
-            return approach_torso_x(ball_xy, ys) >= GOAL_LINE_X_M + STRIKER_CLEARANCE_M
+            key = (np.asarray(ball_xy, dtype=np.float64).tobytes(), np.asarray(ys, dtype=np.float64).tobytes())
+            if key not in self._faceable:
+                self._faceable[key] = approach_torso_x(ball_xy, ys) >= GOAL_LINE_X_M + STRIKER_CLEARANCE_M
+            return self._faceable[key]
 
         return best_target(ball_xy, keeper_y, self.model.speed(power), self.model.spread_deg, self.reach,
                            allowed=faceable)
@@ -112,6 +117,7 @@ class RSPSOStriker:
     def search(self, ball_xy: np.ndarray, keeper_y: float | None):
         """RSPSO over (aim, power) for a ball and a keeper in the duel's field frame."""
         optimiser = RSPSO(self.settings)
+        self._faceable.clear()
         return optimiser.minimise(lambda z: self.fitness(z, ball_xy, keeper_y), np.array([-1.0, self.min_power]),
                                   np.array([1.0, 1.0]), self.budget, self.rng)
 
