@@ -199,6 +199,8 @@ def contact_counts(duels: int) -> dict[str, float]:
     step = scene.world.step
 
     def kind(a: int, link_a: int, b: int, link_b: int) -> str:
+        if scene.field.ball_ground_id in (a, b):  # the ball's own carpet, which only the ball touches
+            return "the ball on the ground"
         if scene.field.ground_id in (a, b):
             other, link = (b, link_b) if a == scene.field.ground_id else (a, link_a)
             if other == scene.ball.body_id:

@@ -159,6 +159,21 @@ def _recover_members(data: bytes) -> dict[str, bytes]:
     return members
 
 
+def _check_local_header(data: bytes, info: zipfile.ZipInfo) -> None:
+    """The member's local header says what the directory says (zipfile reads only the directory's CRC and
+    sizes, while a partial load trusts the local headers: a file must not read one way strictly and
+    another way partially)."""
+    offset = info.header_offset
+    fields = data[offset + 4:offset + 30]
+    if data[offset:offset + 4] != b"PK\x03\x04" or len(fields) < 26:
+        raise zipfile.BadZipFile(f"member {info.filename} has no local header")
+    (_, flags, method, _, _, crc, compressed, size, name_length, _) = struct.unpack("<HHHHHIIIHH", fields)
+    name = data[offset + 30:offset + 30 + name_length].decode("utf-8", "replace")
+    if (method, crc, compressed, size, name) != (info.compress_type, info.CRC, info.compress_size, info.file_size,
+                                                 info.filename) and not flags & 0x08:
+        raise zipfile.BadZipFile(f"member {info.filename}'s local header disagrees with the zip's directory")
+
+
 def _read_members(path: Path, allow_partial: bool) -> tuple[dict[str, bytes], bool]:
     try:
         data = path.read_bytes()
@@ -175,6 +190,7 @@ def _read_members(path: Path, allow_partial: bool) -> tuple[dict[str, bytes], bo
                 if info.file_size > MAX_MEMBER_BYTES:
                     raise ReplayError(f"{path}: member {info.filename} is {info.file_size} bytes, more than a "
                                       "replay holds: not a robosoccer replay")
+                _check_local_header(data, info)
                 members[info.filename] = archive.read(info)  # checks each member's CRC
         return members, True
     except ReplayError:
