@@ -91,3 +91,13 @@ def test_the_shipped_configs_load():
     assert full.distances_m == (0.15, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0) and full.shots_per_distance >= 100
     assert full.optimisers.seeds == 30
     load_yaml(REPO / "configs" / "rspso2020_small.yaml", Rspso2020Config)
+
+
+def test_reports_name_the_commits_their_invocations_ran_at(tmp_path):
+    from robosoccer.train.runs import made_at, record_timing, source_commit
+
+    commit = source_commit()
+    assert commit == "no git" or len(commit.split("+")[0]) == 7
+    timings = record_timing(tmp_path, {"workers": 1, "duels": 2, "wall_s": 1.0})
+    assert timings[-1]["commit"] == commit and made_at(timings) == f"commit {commit}"
+    assert made_at([{"commit": "abc1234"}, {"commit": "def5678"}, {}]) == "commits abc1234, def5678, not recorded"

@@ -11,6 +11,7 @@ import yaml
 
 from robosoccer.config import Claes2009Config
 from robosoccer.train.plots import _pyplot, save_figure
+from robosoccer.train.runs import made_at
 
 SELECTION_LABEL = {"epsilon_soft": "ε-soft", "epsilon_greedy": "ε-greedy", "softmax": "softmax"}
 ALGORITHM_LABEL = {"q_learning": "Q-Learning", "sarsa": "SARSA"}
@@ -155,7 +156,7 @@ def markdown(config: Claes2009Config, summary: dict[str, Any], timings: list[dic
     lines = [
         "# Claes 2009 in robosoccer: learning the kick with Q-learning and SARSA",
         "",
-        f"Command: `{command}`; {len(summary)} cells x {config.runs} runs "
+        f"Made at {made_at(timings)} with `{command}`; {len(summary)} cells x {config.runs} runs "
         f"x {config.episodes} episodes in `robosoccer/Kick-v0` (ball on the {env.ball_spot} spot, robot "
         f"{env.robot_behind_m} m behind it and {env.robot_right_m} m to its right, {env.buckets} buckets per joint, "
         f"{env.learner_steps} decisions at {env.decision_hz} Hz after the first {env.balance_keyframes} keyframes of "

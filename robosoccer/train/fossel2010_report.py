@@ -11,6 +11,7 @@ import yaml
 
 from robosoccer.config import Fossel2010Config
 from robosoccer.train.plots import _pyplot, learning_curve, save_figure
+from robosoccer.train.runs import made_at
 
 KEEPER_LABEL = {"keeper_rules": "hard-coded (keeper_rules)", "keeper_q": "Q-learning (keeper_q)",
                 "keeper_dqn": "DQN (keeper_dqn)"}
@@ -112,8 +113,8 @@ def markdown(config: Fossel2010Config, summary: dict[str, Any], command: str, ti
     lines = [
         "# Fossel 2010 reproduced: Q-learning, hard-coded and DQN goalkeepers",
         "",
-        f"Command: `{command}`. Wall time on this machine, by invocation (a rerun skips the jobs already on "
-        "disk): " + "; ".join(
+        f"Made at {made_at(timings)} with `{command}`. Wall time on this machine, by invocation (a rerun "
+        "skips the jobs already on disk): " + "; ".join(
             f"{t['shots']} shots with {t['workers']} worker(s) in {t['wall_s'] / 60:.1f} min" if t.get("wall_s")
             is not None else f"{t.get('note', 'not recorded')}" for t in timings) + ".",
         "",

@@ -12,6 +12,7 @@ import yaml
 from robosoccer.config import Rspso2020Config
 from robosoccer.train.optimisers import OPTIMISER_NAMES, OPTIMISERS, markdown_table
 from robosoccer.train.plots import _pyplot, save_figure
+from robosoccer.train.runs import made_at
 
 OPPONENT_LABEL = {"empty": "empty goal (keeper aside)", "keeper_rules": "against keeper_rules"}
 OPPONENT_COLOUR = {"empty": "tab:blue", "keeper_rules": "tab:red"}
@@ -94,7 +95,8 @@ def markdown(config: Rspso2020Config, summary: dict[str, Any], command: str, tim
     lines = [
         "# Seed 000 reproduced: RSPSO aiming, success rate by distance",
         "",
-        f"Command: `{command}`. Wall time on this machine, by invocation (a rerun skips the jobs already on disk): "
+        f"Made at {made_at(timings)} with `{command}`. Wall time on this machine, by invocation (a rerun "
+        "skips the jobs already on disk): "
         + ("; ".join(f"{t['duels']} duels and the comparison jobs left with {t['workers']} worker(s) in "
                      f"{t['wall_s'] / 60:.1f} min" for t in timings) or "not recorded") + ".",
         "",

@@ -8,6 +8,7 @@ import functools
 import json
 import os
 import signal
+import subprocess
 import threading
 from collections.abc import Callable
 from contextlib import contextmanager
@@ -78,12 +79,32 @@ def claim_experiment_dir(out: str | Path, config, workers: int) -> Path:
     return out
 
 
+def source_commit() -> str:
+    """The git commit of the clone around the working directory, ``+changes`` when tracked files outside
+    reports/ differ from it, or ``no git`` (an installed package run elsewhere)."""
+    try:
+        head = subprocess.run(["git", "rev-parse", "--short=7", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!reports"],
+                               capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "no git"
+    return head + ("+changes" if dirty else "")
+
+
+def made_at(timings: list[dict[str, Any]]) -> str:
+    """The commits a report's invocations ran at, for its first lines."""
+    commits = list(dict.fromkeys(t.get("commit", "not recorded") for t in timings)) or ["not recorded"]
+    return ("commit " if len(commits) == 1 else "commits ") + ", ".join(commits)
+
+
 def record_timing(out: Path, entry: dict[str, Any] | None) -> list[dict[str, Any]]:
-    """Every invocation's wall time (``timing.json``), with ``entry`` added when this one ran anything."""
+    """Every invocation's wall time and commit (``timing.json``), with ``entry`` added when this one ran
+    anything."""
     path = out / "timing.json"
     timings = json.loads(path.read_text()) if path.exists() else []
     if entry is not None:
-        timings.append(entry)
+        timings.append({**entry, "commit": source_commit()})
         write_atomically(path, (json.dumps(timings, indent=2) + "\n").encode())
     return timings
 
