@@ -28,7 +28,9 @@ from robosoccer.agents.registry import make_policy
 from robosoccer.config import PenaltyEnvConfig, RefereeConfig
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.match import play_duel
-from robosoccer.rules.early_call import EarlyCallRule, early_outcome
+from robosoccer.rules.early_call import early_outcome
+from robosoccer.rules.referee import early_rule
+from robosoccer.sim.materials import CARPET_DECELERATION_MPS2
 from robosoccer.sim.scene import KEEPER
 
 SKILL_STRIKERS = ("striker_scripted", "rspso_striker", "striker_q")
@@ -51,10 +53,8 @@ class VariantWatch:
     """An env observer: after every control step, the first call each variant rule would make."""
 
     def __init__(self) -> None:
-        base = RefereeConfig()
-        self.rules = {name: EarlyCallRule(deceleration_mps2=0.35, line_margin_m=base.early_line_margin_m,
-                                          post_margin_m=base.early_post_margin_m, robot_margin_m=m,
-                                          reach_speed_mps=v, reach_cap_m=c, slip_mps=base.early_slip_mps)
+        self.rules = {name: early_rule(RefereeConfig(), CARPET_DECELERATION_MPS2, robot_margin_m=m,
+                                       reach_speed_mps=v, reach_cap_m=c)
                       for name, (m, v, c) in VARIANTS.items()}
         self.calls: dict[str, tuple[str, float]] = {}
 

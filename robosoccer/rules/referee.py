@@ -32,6 +32,14 @@ ABORTED = "aborted"  # the env's too: the physics became non-finite or exploded 
 OUTCOMES = (GOAL, SAVE, WIDE, SHORT, TIMEOUT, ABORTED)
 
 
+def early_rule(settings: RefereeConfig, deceleration_mps2: float, **overrides: float) -> EarlyCallRule:
+    """The early call's thresholds from the referee's settings (``overrides`` replace any of them)."""
+    values = {"line_margin_m": settings.early_line_margin_m, "post_margin_m": settings.early_post_margin_m,
+              "robot_margin_m": settings.early_robot_margin_m, "reach_speed_mps": settings.early_reach_speed_mps,
+              "reach_cap_m": settings.early_reach_cap_m, "slip_mps": settings.early_slip_mps}
+    return EarlyCallRule(deceleration_mps2=deceleration_mps2, **{**values, **overrides})
+
+
 class Referee:
     """Watches one duel; ``check`` returns the outcome on the step it is decided, else None."""
 
@@ -45,15 +53,7 @@ class Referee:
         # stop_speed_mps for stop_time_s has stopped.
         self.goal = goal
         self.settings = settings = settings or RefereeConfig()
-        self.early_rule = EarlyCallRule(
-            deceleration_mps2=deceleration_mps2,
-            line_margin_m=settings.early_line_margin_m,
-            post_margin_m=settings.early_post_margin_m,
-            robot_margin_m=settings.early_robot_margin_m,
-            reach_speed_mps=settings.early_reach_speed_mps,
-            reach_cap_m=settings.early_reach_cap_m,
-            slip_mps=settings.early_slip_mps,
-        )
+        self.early_rule = early_rule(settings, deceleration_mps2)
         self.reset()
 
     def reset(self) -> None:

@@ -7,11 +7,9 @@ settings below are derived from the pairs:
 - rolling friction: combined = rolling(A) * lateral(B) + lateral(A) * rolling(B). Carpet pile is what
   resists a rolling ball, so the carpet carries it and the ball none: the combined value mu_r gives a
   torque mu_r * N (N m) that decelerates a rolling solid sphere at a = mu_r * g / (R (1 + 2/5)). Were it
-  on the ball, every body pressing on the ball (a robot rolling over it) would brake it as carpet does;
-  were it on the carpet the robots stand on, it would brake every foot that rocks (the strafe fell).
-  So the ball rolls on a carpet of its own: the same box, which only the ball touches
-  (``Field._load_ball_carpet``), while the robots stand on the pitch's box, which the ball does not.
-  PyBullet refuses negative values, so one carpet cannot serve both.
+  on the ball, a robot pressing on the ball would brake it too; on the carpet the robots stand on, it
+  would brake every rocking foot. So the ball rolls on a carpet of its own, the same box, which only
+  the ball touches (``Field._load_ball_carpet``); docs/physics.md has what was tried.
 - restitution: combined = restitution(A) * restitution(B). The ball takes a factor of
   BALL_RESTITUTION_FACTOR and every other body the pair's value divided by it, so robot-on-robot and
   robot-on-goal contacts (the products of two small numbers) stay nearly dead; the robots' carpet has

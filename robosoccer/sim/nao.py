@@ -74,13 +74,8 @@ JOINTS: tuple[JointSpec, ...] = (
 )
 JOINT_BY_NAME: dict[str, JointSpec] = {spec.name: spec for spec in JOINTS}
 
-# The per-body cap, PyBullet's one joint-speed limit per body, holds driven and back-driven joints
-# alike: the fastest servo's speed (the wrists', 24.6 rad/s). What it lets through: when a dive lands,
-# the ground back-drives the shoulders and elbows at 21-24.6 rad/s, about three times their servos'
-# speed, pinned at this cap (scripts/joint_speeds.py). Capping at the arms' and hands' 8.33 rad/s was
-# tried: it holds them to 1.16x, but the roll then clears the ball in only 18 and 19 of 20 trials
-# (from 20 of 20), at the edge of its promise, and it would slow the wrists below their servos; so the
-# cap stays, and the figure is documented here and in docs/physics.md.
+# PyBullet's one joint-speed cap per body holds driven and back-driven joints alike; it is the fastest
+# servo's (the wrists'). What it lets through when a dive lands, and why it is not lower: docs/physics.md.
 BODY_SPEED_CAP_RADPS = max(s.velocity_radps for s in JOINTS)
 
 COUPLED_JOINT = "RHipYawPitch"  # driven by LHipYawPitch's motor: the two are one motor on the robot
