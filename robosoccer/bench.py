@@ -39,9 +39,16 @@ from robosoccer.sim.world import PHYSICS_DT_S
 
 # Issue 23 put ratios that hold on any machine in place of issue 9's absolute 5x real time: the env within
 # 10% of bare physics in both modes, and the truth duel at 0.93 of bare physics of those very duels.
-TARGETS = {"joint_env_over_bare": 1.10, "skill_env_over_bare": 1.10, "skill_truth_over_ceiling": 0.93,
-           "skill_camera_real_time_factor": 2.0, "reset_ms": 5.0, "reset_memory_growth_mb": 10.0,
-           "kick_training_400_s": 180.0, "two_worker_speedup": 1.8}
+TARGETS = {
+    "joint_env_over_bare": 1.10,
+    "skill_env_over_bare": 1.10,
+    "skill_truth_over_ceiling": 0.93,
+    "skill_camera_real_time_factor": 2.0,
+    "reset_ms": 5.0,
+    "reset_memory_growth_mb": 10.0,
+    "kick_training_400_s": 180.0,
+    "two_worker_speedup": 1.8,
+}
 
 
 def rss_mb() -> float:
@@ -120,8 +127,10 @@ def env_and_bare(action_mode: str, source: str, steps: int, repeats: int = 3) ->
     """``_env_and_bare_once`` ``repeats`` times (other seeds): the median of each figure. Single runs
     drift by several percent with the machine's state, more than the env's overhead changes."""
     runs = [_env_and_bare_once(action_mode, source, steps, seed) for seed in range(repeats)]
-    figures: dict[str, Any] = {key: float(np.median([r[key] for r in runs]))
-                               for key in ("env_physics_steps_per_s", "bare_physics_steps_per_s", "env_over_bare")}
+    figures: dict[str, Any] = {
+        key: float(np.median([r[key] for r in runs]))
+        for key in ("env_physics_steps_per_s", "bare_physics_steps_per_s", "env_over_bare")
+    }
     figures["env_over_bare_runs"] = [round(r["env_over_bare"], 4) for r in runs]
     figures["same_trajectory"] = all(r["same_trajectory"] for r in runs)
     return figures
@@ -149,8 +158,10 @@ def _env_and_bare_once(action_mode: str, source: str, steps: int, seed: int = 0)
             bare.reset(seed=seed + k)
             for policy in (striker, keeper):
                 policy.reset(rng)
-        actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
-                   KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+        actions = {
+            STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
+            KEEPER: keeper.act(observations[KEEPER], infos[KEEPER]),
+        }
         log.calls.clear()
         started = time.perf_counter()
         observations, _, _, _, infos = env.step(actions)
@@ -167,8 +178,12 @@ def _env_and_bare_once(action_mode: str, source: str, steps: int, seed: int = 0)
     env.close()
     bare.close()
     physics_steps = steps * substeps
-    return {"env_physics_steps_per_s": physics_steps / env_s, "bare_physics_steps_per_s": physics_steps / bare_s,
-            "env_over_bare": env_s / bare_s, "same_trajectory": same}
+    return {
+        "env_physics_steps_per_s": physics_steps / env_s,
+        "bare_physics_steps_per_s": physics_steps / bare_s,
+        "env_over_bare": env_s / bare_s,
+        "same_trajectory": same,
+    }
 
 
 def _poses(env) -> np.ndarray:
@@ -176,8 +191,9 @@ def _poses(env) -> np.ndarray:
     return np.concatenate([scene.ball.recorded_pose(), *(scene.robots[a].recorded_pose() for a in (STRIKER, KEEPER))])
 
 
-def duel_real_time_factor(action_mode: str, perception: str, duels: int, seed: int = 0,
-                          with_bare: bool = False) -> dict[str, Any]:
+def duel_real_time_factor(
+    action_mode: str, perception: str, duels: int, seed: int = 0, with_bare: bool = False
+) -> dict[str, Any]:
     """Duels with seeds seed, seed+1, ...; ``with_bare``: after each, a bare world replays it (the
     ceiling: ``bare_real_time_factor``, and whether every replay ended in the duel's own poses)."""
     from robosoccer.match import play_duel
@@ -201,8 +217,10 @@ def duel_real_time_factor(action_mode: str, perception: str, duels: int, seed: i
             bare_physics_steps += env.scene.physics_steps
             same = same and bool(np.array_equal(_poses(env), _poses(bare)))
     env.close()
-    figures: dict[str, Any] = {"real_time_factor": cycles / env.config.control_hz / wall_s,
-                               "duels_per_s": duels / wall_s}
+    figures: dict[str, Any] = {
+        "real_time_factor": cycles / env.config.control_hz / wall_s,
+        "duels_per_s": duels / wall_s,
+    }
     if bare is not None:
         bare.close()
         figures.update(bare_real_time_factor=bare_physics_steps * PHYSICS_DT_S / bare_s, bare_same_trajectory=same)
@@ -238,8 +256,12 @@ def resets(n: int) -> dict[str, float]:
     elapsed = time.perf_counter() - started
     after_all = rss_mb()
     env.close()
-    return {"reset_ms": 1000 * elapsed / max(1, n - 1), "rss_mb_after_1": after_one, "rss_mb_after_n": after_all,
-            "reset_memory_growth_mb": after_all - after_one}
+    return {
+        "reset_ms": 1000 * elapsed / max(1, n - 1),
+        "rss_mb_after_1": after_one,
+        "rss_mb_after_n": after_all,
+        "reset_memory_growth_mb": after_all - after_one,
+    }
 
 
 def camera_fps(frames: int) -> dict[str, float]:
@@ -331,8 +353,11 @@ def worker_scaling(duels: int, chunk: int = 1) -> dict[str, float]:
         one_s = _timed_jobs(one, jobs[:half])
         two_s = _timed_jobs(two, jobs)
         one_s += _timed_jobs(one, jobs[half:])
-    return {"duels_per_s_1_worker": duels / one_s, "duels_per_s_2_workers": duels / two_s,
-            "two_worker_speedup": one_s / two_s}
+    return {
+        "duels_per_s_1_worker": duels / one_s,
+        "duels_per_s_2_workers": duels / two_s,
+        "two_worker_speedup": one_s / two_s,
+    }
 
 
 def _warm_pool(workers: int) -> ProcessPoolExecutor:
@@ -368,7 +393,8 @@ def run(quick: bool = False, progress: Callable[[str], None] | None = None) -> d
     for mode, perception in (("joint", "truth"), ("skill", "truth"), ("skill", "noisy"), ("skill", "camera")):
         say(f"whole duels, {mode} mode, {perception} perception ({duels} duels)")
         figures[f"duel_{mode}_{perception}"] = duel_real_time_factor(
-            mode, perception, duels, with_bare=(mode, perception) == ("skill", "truth"))
+            mode, perception, duels, with_bare=(mode, perception) == ("skill", "truth")
+        )
     say(f"resets ({n_resets})")
     figures["resets"] = resets(n_resets)
     say(f"head camera ({frames} sightings)")
@@ -384,21 +410,35 @@ def run(quick: bool = False, progress: Callable[[str], None] | None = None) -> d
 
 
 def _against_targets(f: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    measured = {"joint_env_over_bare": f["joint_random"]["env_over_bare"],
-                "skill_env_over_bare": f["skill_scripted"]["env_over_bare"],
-                "skill_truth_over_ceiling": f["duel_skill_truth"]["real_time_factor"] / _skill_ceiling(f),
-                "skill_camera_real_time_factor": f["duel_skill_camera"]["real_time_factor"],
-                "reset_ms": f["resets"]["reset_ms"], "reset_memory_growth_mb": f["resets"]["reset_memory_growth_mb"],
-                "kick_training_400_s": f["kick_training"]["wall_s"] * 400 / f["kick_training"]["episodes"],
-                "two_worker_speedup": f["workers"]["two_worker_speedup"]}
-    lower_is_better = {"joint_env_over_bare", "skill_env_over_bare", "reset_ms", "reset_memory_growth_mb",
-                       "kick_training_400_s"}
+    measured = {
+        "joint_env_over_bare": f["joint_random"]["env_over_bare"],
+        "skill_env_over_bare": f["skill_scripted"]["env_over_bare"],
+        "skill_truth_over_ceiling": f["duel_skill_truth"]["real_time_factor"] / _skill_ceiling(f),
+        "skill_camera_real_time_factor": f["duel_skill_camera"]["real_time_factor"],
+        "reset_ms": f["resets"]["reset_ms"],
+        "reset_memory_growth_mb": f["resets"]["reset_memory_growth_mb"],
+        "kick_training_400_s": f["kick_training"]["wall_s"] * 400 / f["kick_training"]["episodes"],
+        "two_worker_speedup": f["workers"]["two_worker_speedup"],
+    }
+    lower_is_better = {
+        "joint_env_over_bare",
+        "skill_env_over_bare",
+        "reset_ms",
+        "reset_memory_growth_mb",
+        "kick_training_400_s",
+    }
     # A quick run's samples are too small to judge by (2 training episodes make a 400-episode time of
     # mostly set-up), so it gives the figures without a verdict: "met" is None.
-    return {name: {"measured": value, "target": TARGETS[name],
-                   "met": None if f["quick"] else
-                   bool(value <= TARGETS[name] if name in lower_is_better else value >= TARGETS[name])}
-            for name, value in measured.items()}
+    return {
+        name: {
+            "measured": value,
+            "target": TARGETS[name],
+            "met": None
+            if f["quick"]
+            else bool(value <= TARGETS[name] if name in lower_is_better else value >= TARGETS[name]),
+        }
+        for name, value in measured.items()
+    }
 
 
 def _verdict(met: bool | None) -> str:
@@ -406,30 +446,42 @@ def _verdict(met: bool | None) -> str:
 
 
 def table(f: dict[str, Any]) -> str:
-    lines = [f"robosoccer bench{' (quick: tiny samples, noisy figures)' if f['quick'] else ''}, "
-             f"{f['cpu_count']} cores, one per measurement", "",
-             "physics steps per second (the same trajectory inside the env and bare):",
-             f"  {'run':<22} {'bare':>9} {'env':>9} {'env/bare time':>14}"]
+    lines = [
+        f"robosoccer bench{' (quick: tiny samples, noisy figures)' if f['quick'] else ''}, "
+        f"{f['cpu_count']} cores, one per measurement",
+        "",
+        "physics steps per second (the same trajectory inside the env and bare):",
+        f"  {'run':<22} {'bare':>9} {'env':>9} {'env/bare time':>14}",
+    ]
     for key in ("joint_random", "joint_scripted", "skill_scripted"):
         r = f[key]
-        lines.append(f"  {key:<22} {r['bare_physics_steps_per_s']:>9.0f} {r['env_physics_steps_per_s']:>9.0f} "
-                     f"{r['env_over_bare']:>14.3f}" + ("" if r["same_trajectory"] else "  (trajectories differ!)"))
+        lines.append(
+            f"  {key:<22} {r['bare_physics_steps_per_s']:>9.0f} {r['env_physics_steps_per_s']:>9.0f} "
+            f"{r['env_over_bare']:>14.3f}" + ("" if r["same_trajectory"] else "  (trajectories differ!)")
+        )
     lines += ["", "whole duels (simulated seconds per wall second):"]
     for key in ("duel_joint_truth", "duel_skill_truth", "duel_skill_noisy", "duel_skill_camera"):
-        lines.append(f"  {key[5:]:<22} {f[key]['real_time_factor']:>6.1f}x real time  "
-                     f"({f[key]['duels_per_s']:.2f} duels/s)")
-    lines.append(f"  the ceiling: bare physics of the same skill_truth duels ran at {_skill_ceiling(f):.1f}x real time"
-                 + ("" if f["duel_skill_truth"]["bare_same_trajectory"] else "  (trajectories differ!)"))
+        lines.append(
+            f"  {key[5:]:<22} {f[key]['real_time_factor']:>6.1f}x real time  ({f[key]['duels_per_s']:.2f} duels/s)"
+        )
+    lines.append(
+        f"  the ceiling: bare physics of the same skill_truth duels ran at {_skill_ceiling(f):.1f}x real time"
+        + ("" if f["duel_skill_truth"]["bare_same_trajectory"] else "  (trajectories differ!)")
+    )
     r = f["resets"]
-    lines += ["", f"resets: {r['reset_ms']:.2f} ms each; resident memory {r['rss_mb_after_1']:.1f} MB after 1, "
-              f"{r['rss_mb_after_n']:.1f} MB after all ({r['reset_memory_growth_mb']:+.1f} MB)",
-              f"head camera: {f['camera']['frames_per_s']:.1f} whole frames/s (render + find the ball); "
-              f"{f['camera']['sightings_per_s']:.1f} sightings/s of the keeper's perception (the ball at the mark)",
-              f"kick env: {f['kick_env']['episodes_per_s']:.2f} random episodes/s; kick training "
-              f"{f['kick_training']['episodes']} episodes in {f['kick_training']['wall_s']:.1f} s",
-              f"evaluation duels: {f['workers']['duels_per_s_1_worker']:.2f}/s with 1 worker, "
-              f"{f['workers']['duels_per_s_2_workers']:.2f}/s with 2 ({f['workers']['two_worker_speedup']:.2f}x)",
-              "", "against the targets:"]
+    lines += [
+        "",
+        f"resets: {r['reset_ms']:.2f} ms each; resident memory {r['rss_mb_after_1']:.1f} MB after 1, "
+        f"{r['rss_mb_after_n']:.1f} MB after all ({r['reset_memory_growth_mb']:+.1f} MB)",
+        f"head camera: {f['camera']['frames_per_s']:.1f} whole frames/s (render + find the ball); "
+        f"{f['camera']['sightings_per_s']:.1f} sightings/s of the keeper's perception (the ball at the mark)",
+        f"kick env: {f['kick_env']['episodes_per_s']:.2f} random episodes/s; kick training "
+        f"{f['kick_training']['episodes']} episodes in {f['kick_training']['wall_s']:.1f} s",
+        f"evaluation duels: {f['workers']['duels_per_s_1_worker']:.2f}/s with 1 worker, "
+        f"{f['workers']['duels_per_s_2_workers']:.2f}/s with 2 ({f['workers']['two_worker_speedup']:.2f}x)",
+        "",
+        "against the targets:",
+    ]
     for name, t in f["targets"].items():
         lines.append(f"  {name:<30} {t['measured']:>9.3f}  target {t['target']:<6g} {_verdict(t['met'])}")
     return "\n".join(lines)

@@ -28,8 +28,14 @@ from robosoccer.config import KEEPER_DRILL
 SKILL_STRIKERS = ("striker_scripted", "rspso_striker", "striker_q")
 SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn")
 # The issue's targets (issue 23): duels per core-second, this code over the commit before it.
-TARGETS = {"rspso_striker v keeper_q": 2.5, "drill v keeper_rules": 2.5, "drill v keeper_q": 2.5,
-           "drill v keeper_dqn": 2.5, "drill v keeper_still": 2.5, "striker_scripted v keeper_rules": 1.4}
+TARGETS = {
+    "rspso_striker v keeper_q": 2.5,
+    "drill v keeper_rules": 2.5,
+    "drill v keeper_q": 2.5,
+    "drill v keeper_dqn": 2.5,
+    "drill v keeper_still": 2.5,
+    "striker_scripted v keeper_rules": 1.4,
+}
 DRILL_ENV = dict(KEEPER_DRILL)
 DRILL_SHOT_SEED = 2013  # fossel2010's evaluation shots (its seed 2010 + 3), and its 4 s duels:
 DRILL_MAX_CYCLES = 240
@@ -78,8 +84,9 @@ def _git(*args: str) -> bytes:
         return subprocess.run(["git", *args], capture_output=True, check=True).stdout
     except (OSError, subprocess.CalledProcessError) as error:
         detail = (getattr(error, "stderr", b"") or b"").decode(errors="replace").strip()
-        raise BenchAgainstError(f"git {' '.join(args)} failed in {os.getcwd()}: {detail or error} "
-                                "(run it inside a git clone of robosoccer)") from None
+        raise BenchAgainstError(
+            f"git {' '.join(args)} failed in {os.getcwd()}: {detail or error} (run it inside a git clone of robosoccer)"
+        ) from None
 
 
 def export_revision(revision: str, into: Path) -> Path:
@@ -98,8 +105,13 @@ def _play(root: Path | None, spec: dict[str, Any]) -> dict[str, Any]:
     env["OMP_NUM_THREADS"] = "1"
     if root is not None:
         env["PYTHONPATH"] = str(root)
-    done = subprocess.run([sys.executable, "-c", WORKER, json.dumps(spec)], capture_output=True, text=True,
-                          env=env, cwd=root or tempfile.gettempdir())
+    done = subprocess.run(
+        [sys.executable, "-c", WORKER, json.dumps(spec)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=root or tempfile.gettempdir(),
+    )
     if done.returncode != 0:
         raise RuntimeError(f"the duels of {root or 'this code'} failed:\n{done.stderr[-2000:]}")
     result = json.loads(done.stdout.strip().splitlines()[-1])
@@ -117,27 +129,45 @@ def run(revision: str, duels: int, progress: Callable[[str], None] | None = None
         old_root = export_revision(revision, Path(folder))
         for label, striker, keeper, settings in pairings():
             drill = settings is DRILL_ENV
-            spec = {"env": settings, "max_cycles": DRILL_MAX_CYCLES if drill else DUEL_MAX_CYCLES,
-                    "striker": striker, "keeper": keeper,
-                    "seeds": list(range(duels)), "drill": drill, "shot_seed": DRILL_SHOT_SEED,
-                    "warm_up_seed": WARM_UP_SEED}
+            spec = {
+                "env": settings,
+                "max_cycles": DRILL_MAX_CYCLES if drill else DUEL_MAX_CYCLES,
+                "striker": striker,
+                "keeper": keeper,
+                "seeds": list(range(duels)),
+                "drill": drill,
+                "shot_seed": DRILL_SHOT_SEED,
+                "warm_up_seed": WARM_UP_SEED,
+            }
             say(f"{label}: {duels} duels with {revision}, then with this code")
             old, new = _play(old_root, spec), _play(None, spec)
-            rows.append({"pairing": label, "duels": duels,
-                         "old_duels_per_core_s": duels / old["cpu_s"], "new_duels_per_core_s": duels / new["cpu_s"],
-                         "old_simulated_s": old["simulated_s"], "new_simulated_s": new["simulated_s"],
-                         "old_outcomes": old["outcomes"], "new_outcomes": new["outcomes"]})
+            rows.append(
+                {
+                    "pairing": label,
+                    "duels": duels,
+                    "old_duels_per_core_s": duels / old["cpu_s"],
+                    "new_duels_per_core_s": duels / new["cpu_s"],
+                    "old_simulated_s": old["simulated_s"],
+                    "new_simulated_s": new["simulated_s"],
+                    "old_outcomes": old["outcomes"],
+                    "new_outcomes": new["outcomes"],
+                }
+            )
             rows[-1]["ratio"] = rows[-1]["new_duels_per_core_s"] / rows[-1]["old_duels_per_core_s"]
     return {"against": revision, "duels_per_pairing": duels, "pairings": rows}
 
 
 def table(figures: dict[str, Any]) -> str:
-    lines = [f"evaluation duels per core-second, this code against {figures['against']} "
-             f"({figures['duels_per_pairing']} duels a pairing, the same seeds and shots on both sides):",
-             f"  {'pairing':<34} {'before':>8} {'now':>8} {'ratio':>7}  {'sim s before/now':>17}  target"]
+    lines = [
+        f"evaluation duels per core-second, this code against {figures['against']} "
+        f"({figures['duels_per_pairing']} duels a pairing, the same seeds and shots on both sides):",
+        f"  {'pairing':<34} {'before':>8} {'now':>8} {'ratio':>7}  {'sim s before/now':>17}  target",
+    ]
     for row in figures["pairings"]:
         target = TARGETS.get(row["pairing"])
         verdict = "" if target is None else f">= {target}: {'met' if row['ratio'] >= target else 'NOT met'}"
-        lines.append(f"  {row['pairing']:<34} {row['old_duels_per_core_s']:>8.3f} {row['new_duels_per_core_s']:>8.3f} "
-                     f"{row['ratio']:>7.2f}  {row['old_simulated_s']:>8.0f}/{row['new_simulated_s']:<8.0f}  {verdict}")
+        lines.append(
+            f"  {row['pairing']:<34} {row['old_duels_per_core_s']:>8.3f} {row['new_duels_per_core_s']:>8.3f} "
+            f"{row['ratio']:>7.2f}  {row['old_simulated_s']:>8.0f}/{row['new_simulated_s']:<8.0f}  {verdict}"
+        )
     return "\n".join(lines)

@@ -86,8 +86,11 @@ class RefereeConfig(StrictModel):
     stop_speed_mps: float = Field(0.03, gt=0)
     stop_time_s: float = Field(0.5, gt=0)
     decide_early: bool = Field(True, description="call save, short and wide once the ball's path settles them")
-    watch_early: bool = Field(False, description="with decide_early off: note the early call the referee would "
-                              "make (Referee.early_call) and play on; for measuring the rule")
+    watch_early: bool = Field(
+        False,
+        description="with decide_early off: note the early call the referee would "
+        "make (Referee.early_call) and play on; for measuring the rule",
+    )
     early_line_margin_m: float = Field(0.10, ge=0, description="a ball called short stops this far before the line")
     early_post_margin_m: float = Field(0.05, ge=0, description="a path called wide passes the posts this far out")
     early_robot_margin_m: float = Field(0.30, ge=0, description="no robot link this close to the ball's path")
@@ -236,7 +239,7 @@ def apply_overrides(data: Any, overrides: Sequence[str] = ()) -> dict[str, Any]:
         for depth, part in enumerate(parts[:-1]):
             child = node.setdefault(part, {})
             if not isinstance(child, dict):
-                raise ConfigError(f"--set {key}: {'.'.join(parts[:depth + 1])} is a value, not a section")
+                raise ConfigError(f"--set {key}: {'.'.join(parts[: depth + 1])} is a value, not a section")
             node = child
         node[parts[-1]] = value
     return data
@@ -544,7 +547,10 @@ class Claes2009Config(StrictModel):
     episodes: int = Field(400, ge=2)
     algorithms: tuple[Literal["q_learning", "sarsa"], ...] = ("q_learning", "sarsa")
     selections: tuple[Literal["epsilon_greedy", "epsilon_soft", "softmax"], ...] = (
-        "epsilon_soft", "epsilon_greedy", "softmax")
+        "epsilon_soft",
+        "epsilon_greedy",
+        "softmax",
+    )
     alphas: tuple[float, ...] = (0.9, 0.5)
     gammas: tuple[float, ...] = (0.9, 0.5)
     schedules: tuple[Literal["constant", "decreasing"], ...] = ("decreasing", "constant")
@@ -581,7 +587,11 @@ class OptimiserComparisonConfig(StrictModel):
 
     seeds: int = Field(30, ge=1, description="runs per optimiser and problem (common seeds)")
     functions: tuple[Literal["sphere", "rosenbrock", "rastrigin", "ackley"], ...] = (
-        "sphere", "rosenbrock", "rastrigin", "ackley")
+        "sphere",
+        "rosenbrock",
+        "rastrigin",
+        "ackley",
+    )
     dims: tuple[int, ...] = (2, 5, 10)
     budget_per_dim: int = Field(500, ge=1, description="evaluations per run: this times the dimension")
     particles: int = Field(20, ge=2)
@@ -613,8 +623,11 @@ class Rspso2020Config(StrictModel):
     chunk: int = Field(20, ge=1, description="duels per parallel job")
     opponents: tuple[Literal["empty", "keeper_rules"], ...] = ("empty", "keeper_rules")
     keeper_room_m: float = Field(
-        0.45, ge=0, description="the keeper starts at least this far behind the ball (inside its goal if need be); "
-        "with 0.25 m its body was in the way of the striker's kick from the closest balls")
+        0.45,
+        ge=0,
+        description="the keeper starts at least this far behind the ball (inside its goal if need be); "
+        "with 0.25 m its body was in the way of the striker's kick from the closest balls",
+    )
     max_cycles: int = Field(900, ge=1, description="control steps per duel before a timeout (15 s at 60 Hz)")
     env: PenaltyEnvConfig = PenaltyEnvConfig(action_mode="skill")
     striker: RSPSOStrikerConfig = RSPSOStrikerConfig()
@@ -631,8 +644,10 @@ class Rspso2020Config(StrictModel):
     @model_validator(mode="after")
     def _shots(self) -> Rspso2020Config:
         if (self.env.action_mode, self.env.shooter) != ("skill", "striker"):
-            raise ValueError(f"env must have action_mode 'skill' and shooter 'striker', got "
-                             f"{self.env.action_mode!r}, {self.env.shooter!r}")
+            raise ValueError(
+                f"env must have action_mode 'skill' and shooter 'striker', got "
+                f"{self.env.action_mode!r}, {self.env.shooter!r}"
+            )
         if not self.distances_m or any(not 0 < d <= 4.0 for d in self.distances_m):
             raise ValueError(f"distances_m must be a non-empty list in (0, 4] m, got {list(self.distances_m)}")
         if not self.angles_deg or any(abs(a) > 75 for a in self.angles_deg):
@@ -652,14 +667,17 @@ class Rspso2020Config(StrictModel):
 class StrikerQConfig(StrictModel):
     """The tabular self-play striker (``robosoccer.agents.striker_q``): a menu of set-ups, bucketed states."""
 
-    aims: tuple[float, ...] = Field((-0.85, -0.6, -0.3, 0.0, 0.3, 0.6, 0.85),
-                                    description="aims on the menu, -1 the post at -y, +1 the post at +y")
+    aims: tuple[float, ...] = Field(
+        (-0.85, -0.6, -0.3, 0.0, 0.3, 0.6, 0.85), description="aims on the menu, -1 the post at -y, +1 the post at +y"
+    )
     powers: tuple[float, ...] = Field((0.7, 1.0), description="kick powers on the menu, in [0, 1]")
-    distance_edges_m: tuple[float, ...] = Field((1.0, 2.0),
-                                                description="bucket edges of the ball's distance to the line")
+    distance_edges_m: tuple[float, ...] = Field(
+        (1.0, 2.0), description="bucket edges of the ball's distance to the line"
+    )
     ball_y_edges_m: tuple[float, ...] = Field((-0.3, 0.3), description="bucket edges of the ball's lateral position")
-    keeper_edges_m: tuple[float, ...] = Field((-0.08, -0.03, 0.03, 0.08),
-                                              description="bucket edges of the keeper's lateral position")
+    keeper_edges_m: tuple[float, ...] = Field(
+        (-0.08, -0.03, 0.03, 0.08), description="bucket edges of the keeper's lateral position"
+    )
     alpha: float = Field(0.1, gt=0, le=1)
     selection: Literal["epsilon_greedy", "softmax"] = "epsilon_greedy"
     epsilon: float = Field(0.2, ge=0, le=1)
@@ -686,8 +704,11 @@ class SelfPlayStrikerConfig(StrictModel):
 
 class SelfPlayKeeperConfig(StrictModel):
     learner: Literal["keeper_q", "keeper_dqn"] = "keeper_q"
-    init: str | None = Field(None, description="a policy file of the learner's kind to start from, or 'shipped' "
-                                               "for policies/<learner>; default: untrained")
+    init: str | None = Field(
+        None,
+        description="a policy file of the learner's kind to start from, or 'shipped' "
+        "for policies/<learner>; default: untrained",
+    )
     q: QLearnerConfig = QLearnerConfig()
     dqn: DQNConfig = DQNConfig()
 
@@ -712,8 +733,11 @@ class SelfPlayConfig(StrictModel):
     latest_share: float = Field(0.5, ge=0, le=1, description="share of duels against the newest opponent checkpoint")
     eval_duels: int = Field(20, ge=1, description="greedy duels of a new member against each opponent")
     eval_seed: int = Field(100_000, ge=0, description="evaluation duel i has seed eval_seed + i, in every pairing")
-    final_eval_duels: int = Field(0, ge=0, description="at the end, the final learners and the baselines in every "
-                                                       "pairing for this many duels (0: none)")
+    final_eval_duels: int = Field(
+        0,
+        ge=0,
+        description="at the end, the final learners and the baselines in every pairing for this many duels (0: none)",
+    )
     elo_k: float = Field(16.0, gt=0)
     initial_rating: float = 1000.0
     baseline_strikers: tuple[str, ...] = ("striker_scripted",)
@@ -733,8 +757,10 @@ class SelfPlayConfig(StrictModel):
     @model_validator(mode="after")
     def _duels(self) -> SelfPlayConfig:
         if (self.env.action_mode, self.env.shooter) != ("skill", "striker"):
-            raise ValueError(f"env must have action_mode 'skill' and shooter 'striker', got "
-                             f"{self.env.action_mode!r}, {self.env.shooter!r}")
+            raise ValueError(
+                f"env must have action_mode 'skill' and shooter 'striker', got "
+                f"{self.env.action_mode!r}, {self.env.shooter!r}"
+            )
         if self.duels_per_phase % self.batch_duels:
             raise ValueError(f"batch_duels ({self.batch_duels}) must divide duels_per_phase ({self.duels_per_phase})")
         return self

@@ -86,8 +86,9 @@ def _note_decisions(recorder, policies: dict[str, Policy], infos: dict[str, Any]
         recorder.note_decision(agent, decision)
 
 
-def play_duel(env: PenaltyEnv, striker: Policy, keeper: Policy, seed: int, recorder=None,
-              options: dict | None = None) -> DuelResult:
+def play_duel(
+    env: PenaltyEnv, striker: Policy, keeper: Policy, seed: int, recorder=None, options: dict | None = None
+) -> DuelResult:
     """One duel from ``reset(seed)`` to its outcome; the policies draw from their own seeded streams.
     A policy with ``end_episode`` is given its final reward (a learner learns from it)."""
     started = time.perf_counter()
@@ -181,23 +182,39 @@ class ShootoutResult:
         for k in self.kicks:
             tally[k.shooter] += k.scored
             label = f"{k.round}" + (" sd" if k.sudden_death else "")
-            lines.append(f"{label:>5}  {k.shooter:<10} {k.duel.striker:<18} {k.duel.keeper:<14} {k.duel.outcome:<8} "
-                         f"{tally[self.sides[0]]}-{tally[self.sides[1]]}")
+            lines.append(
+                f"{label:>5}  {k.shooter:<10} {k.duel.striker:<18} {k.duel.keeper:<14} {k.duel.outcome:<8} "
+                f"{tally[self.sides[0]]}-{tally[self.sides[1]]}"
+            )
         a, b = self.sides
         verdict = f"{self.winner} wins" if self.winner else "a draw (no winner after the last sudden-death round)"
         lines.append(f"final: {a} {self.goals(a)} - {self.goals(b)} {b}: {verdict}")
         return "\n".join(lines)
 
     def to_dict(self) -> dict[str, Any]:
-        kicks = [{"round": k.round, "shooter": k.shooter, "sudden_death": k.sudden_death, **k.duel.to_dict()}
-                 for k in self.kicks]
-        return {"kind": "shootout", "sides": list(self.sides), "goals": {s: self.goals(s) for s in self.sides},
-                "winner": self.winner, "kicks": kicks}
+        kicks = [
+            {"round": k.round, "shooter": k.shooter, "sudden_death": k.sudden_death, **k.duel.to_dict()}
+            for k in self.kicks
+        ]
+        return {
+            "kind": "shootout",
+            "sides": list(self.sides),
+            "goals": {s: self.goals(s) for s in self.sides},
+            "winner": self.winner,
+            "kicks": kicks,
+        }
 
 
-def play_shootout(env: PenaltyEnv, side_a: Side, side_b: Side, seed: int = 0, rounds: int = 5,
-                  max_rounds: int = 20, recorder=None,
-                  on_kick: Callable[[Kick, ShootoutResult], None] | None = None) -> ShootoutResult:
+def play_shootout(
+    env: PenaltyEnv,
+    side_a: Side,
+    side_b: Side,
+    seed: int = 0,
+    rounds: int = 5,
+    max_rounds: int = 20,
+    recorder=None,
+    on_kick: Callable[[Kick, ShootoutResult], None] | None = None,
+) -> ShootoutResult:
     """A penalty shootout, A shooting first in every round (see the module's docstring)."""
     if side_a.name == side_b.name:
         raise ValueError(f"the two sides need different names, got {side_a.name!r} twice")

@@ -25,10 +25,16 @@ from robosoccer.match import DuelResult, MatchResult, play_duels
 from robosoccer.sim.scene import KEEPER, STRIKER
 
 
-def play_match(striker: str | Policy = "rspso_striker", keeper: str | Policy = "keeper_q", duels: int = 5,
-               seed: int = 0, config: PenaltyEnvConfig | dict[str, Any] | None = None, max_cycles: int | None = None,
-               replay: str | Path | None = None,
-               on_duel: Callable[[int, DuelResult], None] | None = None) -> MatchResult:
+def play_match(
+    striker: str | Policy = "rspso_striker",
+    keeper: str | Policy = "keeper_q",
+    duels: int = 5,
+    seed: int = 0,
+    config: PenaltyEnvConfig | dict[str, Any] | None = None,
+    max_cycles: int | None = None,
+    replay: str | Path | None = None,
+    on_duel: Callable[[int, DuelResult], None] | None = None,
+) -> MatchResult:
     """``duels`` duels (seeds ``seed``, ``seed + 1``, ...) of ``striker`` against ``keeper``, each a
     registered name (``robosoccer play --help`` lists them) or a policy object. ``config``: the penalty
     env's settings (a ``PenaltyEnvConfig`` or a dict, as ``configs/penalty.yaml``); ``replay``: a
@@ -39,20 +45,35 @@ def play_match(striker: str | Policy = "rspso_striker", keeper: str | Policy = "
     mode = action_mode_for(striker, keeper, default=config.action_mode)
     env = PenaltyEnv(config=config, max_cycles=max_cycles, action_mode=mode)
     try:
-        policies = [make_policy(p, env, agent) if isinstance(p, str) else p
-                    for p, agent in ((striker, STRIKER), (keeper, KEEPER))]
+        policies = [
+            make_policy(p, env, agent) if isinstance(p, str) else p
+            for p, agent in ((striker, STRIKER), (keeper, KEEPER))
+        ]
         recorder = None
         if replay is not None:
             from robosoccer.replay.recorder import ReplayRecorder
 
-            recorder = ReplayRecorder(replay, env, match={"kind": "duels", "seed": seed, "duels": duels,
-                                                          "striker": _name(striker), "keeper": _name(keeper)})
+            recorder = ReplayRecorder(
+                replay,
+                env,
+                match={
+                    "kind": "duels",
+                    "seed": seed,
+                    "duels": duels,
+                    "striker": _name(striker),
+                    "keeper": _name(keeper),
+                },
+            )
         result = play_duels(env, *policies, duels, seed=seed, on_duel=on_duel, recorder=recorder)
         if recorder is not None:
             path = recorder.finish(result.to_dict())
             if recorder.error is not None:
-                warnings.warn(f"the replay could not be written ({recorder.error}): {path} keeps its "
-                              f"{recorder.duels_kept} complete duels", RuntimeWarning, stacklevel=2)
+                warnings.warn(
+                    f"the replay could not be written ({recorder.error}): {path} keeps its "
+                    f"{recorder.duels_kept} complete duels",
+                    RuntimeWarning,
+                    stacklevel=2,
+                )
         return result
     finally:
         env.close()

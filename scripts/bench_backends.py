@@ -29,13 +29,17 @@ def main(argv: list[str] | None = None) -> int:
     env_json = config.env.model_dump_json()
 
     def jobs(seeds):
-        return [DuelJob(env_json, config.max_cycles, seed, {"baseline": "striker_scripted"},
-                        {"baseline": "keeper_rules"}) for seed in seeds]
+        return [
+            DuelJob(env_json, config.max_cycles, seed, {"baseline": "striker_scripted"}, {"baseline": "keeper_rules"})
+            for seed in seeds
+        ]
 
     rows, outcomes = [], {}
-    for name, make in (("in process (1 worker)", lambda: LocalBackend(1)),
-                       ("2 local worker processes", lambda: LocalBackend(2)),
-                       ("local Ray, 2 CPUs", lambda: RayBackend("local", 2))):
+    for name, make in (
+        ("in process (1 worker)", lambda: LocalBackend(1)),
+        ("2 local worker processes", lambda: LocalBackend(2)),
+        ("local Ray, 2 CPUs", lambda: RayBackend("local", 2)),
+    ):
         backend = make()
         try:
             backend.map(run_duel_job, jobs(range(10_000, 10_000 + backend.workers)))  # warm-up

@@ -28,8 +28,10 @@ def main() -> int:
     model, kicks = calibrate(repeats=args.repeats, seed=args.seed, progress=True)
     print("offset_m power deviation_deg top_speed_mps distance_m fell")
     for k in kicks:
-        print(f"{k.foot_offset_m:+.3f} {k.power:.2f} {k.deviation_deg:+.2f} {k.top_speed_mps:.2f} "
-              f"{k.distance_m:.2f} {k.fell}")
+        print(
+            f"{k.foot_offset_m:+.3f} {k.power:.2f} {k.deviation_deg:+.2f} {k.top_speed_mps:.2f} "
+            f"{k.distance_m:.2f} {k.fell}"
+        )
     print(model)
     model.save(args.out)
     print(f"wrote {args.out}")

@@ -1,6 +1,6 @@
 """RSPSO against plain PSO and pyswarms on sphere, Rosenbrock, Rastrigin and Ackley at equal budgets; prints the table.
 
-    python scripts/compare_optimisers.py [--dims 2 5 10] [--seeds 30] [--budget-per-dim 500]
+python scripts/compare_optimisers.py [--dims 2 5 10] [--seeds 30] [--budget-per-dim 500]
 """
 
 from __future__ import annotations
@@ -24,8 +24,13 @@ def main() -> int:
     parser.add_argument("--particles", type=int, default=20)
     args = parser.parse_args()
     started = time.perf_counter()
-    rows = compare(dims=tuple(args.dims), seeds=args.seeds, budget_per_dim=args.budget_per_dim,
-                   particles=args.particles, progress=True)
+    rows = compare(
+        dims=tuple(args.dims),
+        seeds=args.seeds,
+        budget_per_dim=args.budget_per_dim,
+        particles=args.particles,
+        progress=True,
+    )
     print(markdown_table(rows))
     print(f"{time.perf_counter() - started:.0f} s")
     return 0

@@ -39,13 +39,15 @@ SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn")
 PAIRINGS = (
     *[(f"{s} v {k}", s, k, {"action_mode": "skill"}) for s in SKILL_STRIKERS for k in SKILL_KEEPERS],
     ("scripted_kick v stand", "scripted_kick", "stand", {"action_mode": "joint"}),
-    *[(f"drill v {k}", "striker_scripted", k, {"action_mode": "skill", "shooter": "launcher"})
-      for k in SKILL_KEEPERS],
+    *[(f"drill v {k}", "striker_scripted", k, {"action_mode": "skill", "shooter": "launcher"}) for k in SKILL_KEEPERS],
 )
 WATCHING = {"referee": {"decide_early": False, "watch_early": True}}
 # Other robot reaches watched beside the configured one, to choose the default: (margin, speed, cap).
-VARIANTS = {"reach 0.20 + 1.0 m/s up to 0.5": (0.20, 1.0, 0.5), "reach 0.15 + 0.5 m/s up to 0.3": (0.15, 0.5, 0.3),
-            "robots where they are, 0.15": (0.15, 0.0, 0.0)}
+VARIANTS = {
+    "reach 0.20 + 1.0 m/s up to 0.5": (0.20, 1.0, 0.5),
+    "reach 0.15 + 0.5 m/s up to 0.3": (0.15, 0.5, 0.3),
+    "robots where they are, 0.15": (0.15, 0.0, 0.0),
+}
 _ENVS: dict[str, PenaltyEnv] = {}
 
 
@@ -53,9 +55,12 @@ class VariantWatch:
     """An env observer: after every control step, the first call each variant rule would make."""
 
     def __init__(self) -> None:
-        self.rules = {name: early_rule(RefereeConfig(), CARPET_DECELERATION_MPS2, robot_margin_m=m,
-                                       reach_speed_mps=v, reach_cap_m=c)
-                      for name, (m, v, c) in VARIANTS.items()}
+        self.rules = {
+            name: early_rule(
+                RefereeConfig(), CARPET_DECELERATION_MPS2, robot_margin_m=m, reach_speed_mps=v, reach_cap_m=c
+            )
+            for name, (m, v, c) in VARIANTS.items()
+        }
         self.calls: dict[str, tuple[str, float]] = {}
 
     def on_reset(self, env, seed, options) -> None:
@@ -69,8 +74,15 @@ class VariantWatch:
         velocity, spin = scene.client.getBaseVelocity(scene.ball.body_id)
         for name, rule in self.rules.items():
             if name not in self.calls:
-                call = early_outcome(position, velocity, spin, scene.ball.touched_by(KEEPER), scene.field.goal,
-                                     rule, scene.robot_points_xy)
+                call = early_outcome(
+                    position,
+                    velocity,
+                    spin,
+                    scene.ball.touched_by(KEEPER),
+                    scene.field.goal,
+                    rule,
+                    scene.robot_points_xy,
+                )
                 if call is not None:
                     self.calls[name] = (call, scene.time_s)
 
@@ -92,10 +104,16 @@ def play(job: tuple[int, int]) -> dict:
     keeper = make_policy(keeper_name, env, "keeper_0")
     result = play_duel(env, striker, keeper, seed)
     referee = env.referee
-    return {"pairing": label, "seed": seed, "early_call": referee.early_call,
-            "early_call_at_s": referee.early_call_at_s, "outcome": result.outcome,
-            "decided_at_s": result.decided_at_s, "simulated_s": env.scene.time_s,
-            "variants": {name: list(call) for name, call in env.observers[0].calls.items()}}
+    return {
+        "pairing": label,
+        "seed": seed,
+        "early_call": referee.early_call,
+        "early_call_at_s": referee.early_call_at_s,
+        "outcome": result.outcome,
+        "decided_at_s": result.decided_at_s,
+        "simulated_s": env.scene.time_s,
+        "variants": {name: list(call) for name, call in env.observers[0].calls.items()},
+    }
 
 
 def agrees(row: dict) -> bool:
@@ -106,8 +124,10 @@ def summary(rows: list[dict]) -> str:
     by_pairing: dict[str, list[dict]] = defaultdict(list)
     for row in rows:
         by_pairing[row["pairing"]].append(row)
-    lines = ["| pairing | duels | early calls | agree | simulated s (played on) | s to the early call or goal |",
-             "|---|---|---|---|---|---|"]
+    lines = [
+        "| pairing | duels | early calls | agree | simulated s (played on) | s to the early call or goal |",
+        "|---|---|---|---|---|---|",
+    ]
     for label, *_ in PAIRINGS:
         group = by_pairing.get(label, [])
         if not group:
@@ -119,19 +139,30 @@ def summary(rows: list[dict]) -> str:
         lines.append(f"| {label} | {len(group)} | {called} | {agreeing} | {played:.0f} | {early:.0f} |")
     total = len(rows)
     agreeing = sum(agrees(r) for r in rows)
-    lines += ["", f"all: {agreeing} of {total} duels agree ({100.0 * agreeing / max(total, 1):.2f}%), "
-              f"{sum(r['early_call'] is not None for r in rows)} early calls; simulated time "
-              f"{sum(_early_end_s(r) for r in rows):.0f} s with early calls against "
-              f"{sum(r['simulated_s'] for r in rows):.0f} s played on", "", "disagreements:"]
-    lines += [f"- {r['pairing']} seed {r['seed']}: early {r['early_call']} at {r['early_call_at_s']:.2f} s, "
-              f"played on {r['outcome']} at {r['decided_at_s']}" for r in rows if not agrees(r)] or ["- none"]
+    lines += [
+        "",
+        f"all: {agreeing} of {total} duels agree ({100.0 * agreeing / max(total, 1):.2f}%), "
+        f"{sum(r['early_call'] is not None for r in rows)} early calls; simulated time "
+        f"{sum(_early_end_s(r) for r in rows):.0f} s with early calls against "
+        f"{sum(r['simulated_s'] for r in rows):.0f} s played on",
+        "",
+        "disagreements:",
+    ]
+    lines += [
+        f"- {r['pairing']} seed {r['seed']}: early {r['early_call']} at {r['early_call_at_s']:.2f} s, "
+        f"played on {r['outcome']} at {r['decided_at_s']}"
+        for r in rows
+        if not agrees(r)
+    ] or ["- none"]
     lines += ["", "other robot reaches, watched in the same duels (calls, agreeing duels, simulated s):"]
     for name in VARIANTS:
         calls = [r.get("variants", {}).get(name) for r in rows]
         agreeing = sum(c is None or c[0] == r["outcome"] for c, r in zip(calls, rows, strict=True))
         time_s = sum(c[1] if c else r["simulated_s"] for c, r in zip(calls, rows, strict=True))
-        lines.append(f"- {name}: {sum(c is not None for c in calls)} calls, {agreeing} of {total} agree "
-                     f"({100.0 * agreeing / max(total, 1):.2f}%), {time_s:.0f} s")
+        lines.append(
+            f"- {name}: {sum(c is not None for c in calls)} calls, {agreeing} of {total} agree "
+            f"({100.0 * agreeing / max(total, 1):.2f}%), {time_s:.0f} s"
+        )
     return "\n".join(lines)
 
 

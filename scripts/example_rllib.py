@@ -21,8 +21,9 @@ def make_env(config: dict):
 
     from robosoccer import penalty_v0
 
-    return ParallelPettingZooEnv(penalty_v0.parallel_env(action_mode=config.get("mode", "joint"),
-                                                         max_cycles=config.get("max_cycles", 300)))
+    return ParallelPettingZooEnv(
+        penalty_v0.parallel_env(action_mode=config.get("mode", "joint"), max_cycles=config.get("max_cycles", 300))
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -44,8 +45,7 @@ def main(argv: list[str] | None = None) -> int:
     from ray.tune.registry import register_env
 
     # address "local": always a new instance, never one another process started on this machine
-    ray.init(address="local", num_cpus=args.cpus, include_dashboard=False, log_to_driver=False,
-             configure_logging=False)
+    ray.init(address="local", num_cpus=args.cpus, include_dashboard=False, log_to_driver=False, configure_logging=False)
     try:
         register_env("robosoccer_penalty", make_env)
         config = (
@@ -54,10 +54,13 @@ def main(argv: list[str] | None = None) -> int:
             .framework("torch")
             .env_runners(num_env_runners=args.runners, rollout_fragment_length="auto")
             .training(train_batch_size_per_learner=args.batch, minibatch_size=min(128, args.batch), num_epochs=1)
-            .multi_agent(policies={"striker", "keeper"},
-                         policy_mapping_fn=lambda agent_id, episode, **kwargs: agent_id.split("_")[0])
-            .rl_module(rl_module_spec=MultiRLModuleSpec(rl_module_specs={"striker": RLModuleSpec(),
-                                                                         "keeper": RLModuleSpec()}))
+            .multi_agent(
+                policies={"striker", "keeper"},
+                policy_mapping_fn=lambda agent_id, episode, **kwargs: agent_id.split("_")[0],
+            )
+            .rl_module(
+                rl_module_spec=MultiRLModuleSpec(rl_module_specs={"striker": RLModuleSpec(), "keeper": RLModuleSpec()})
+            )
             .debugging(seed=0)
         )
         algorithm = config.build_algo()
@@ -67,9 +70,11 @@ def main(argv: list[str] | None = None) -> int:
             runners = result["env_runners"]
             returns = runners.get("agent_episode_returns_mean", {})
             shown = ", ".join(f"{agent} {value:+.2f}" for agent, value in sorted(returns.items())) or "none finished"
-            print(f"iteration {iteration}: {runners['num_env_steps_sampled']} env steps sampled, "
-                  f"{runners.get('num_episodes', 0)} episodes finished, mean returns {shown} "
-                  f"({time.perf_counter() - started:.1f} s)")
+            print(
+                f"iteration {iteration}: {runners['num_env_steps_sampled']} env steps sampled, "
+                f"{runners.get('num_episodes', 0)} episodes finished, mean returns {shown} "
+                f"({time.perf_counter() - started:.1f} s)"
+            )
         algorithm.stop()
     finally:
         ray.shutdown()

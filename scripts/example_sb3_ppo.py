@@ -44,8 +44,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--mode", choices=("skill", "joint"), default="skill", help="the env's action mode")
     parser.add_argument("--timesteps", type=int, default=20_000, help="PPO's training steps (env steps)")
-    parser.add_argument("--opponent", help="the fixed striker policy (default: striker_scripted in skill mode, "
-                                           "scripted_kick in joint mode)")
+    parser.add_argument(
+        "--opponent",
+        help="the fixed striker policy (default: striker_scripted in skill mode, scripted_kick in joint mode)",
+    )
     parser.add_argument("--max-cycles", type=int, default=600, help="control steps per duel before a timeout")
     parser.add_argument("--n-steps", type=int, default=256, help="PPO's rollout length per update")
     parser.add_argument("--eval-duels", type=int, default=20, help="greedy duels before and after training")
@@ -61,8 +63,15 @@ def main(argv: list[str] | None = None) -> int:
 
     opponent = args.opponent or {"skill": "striker_scripted", "joint": "scripted_kick"}[args.mode]
     env = SingleAgentDuel("keeper", opponent=opponent, action_mode=args.mode, max_cycles=args.max_cycles)
-    model = PPO("MlpPolicy", env, n_steps=args.n_steps, batch_size=min(64, args.n_steps), seed=args.seed,
-                device="cpu", verbose=0)
+    model = PPO(
+        "MlpPolicy",
+        env,
+        n_steps=args.n_steps,
+        batch_size=min(64, args.n_steps),
+        seed=args.seed,
+        device="cpu",
+        verbose=0,
+    )
     before = evaluate(model, env, args.eval_duels)
     print(f"keeper ({args.mode} mode) against {opponent}, untrained: {kept_out(before)}")
     started = time.perf_counter()

@@ -67,8 +67,10 @@ def main() -> int:
             pending.pop(0)
             ball = infos["keeper_0"]["ball"]
             impact = "-" if ball["impact_y_m"] is None else f"{ball['impact_y_m']:+.2f} m"
-            label = (f"t = {env.scene.time_s:.2f} s  {infos['keeper_0']['skill']}  speed {ball['speed_mps']:.2f} m/s  "
-                     f"impact {impact}")
+            label = (
+                f"t = {env.scene.time_s:.2f} s  {infos['keeper_0']['skill']}  speed {ball['speed_mps']:.2f} m/s  "
+                f"impact {impact}"
+            )
             broadcast = Image.fromarray(env.render())
             tile = Image.new("RGB", (360 + 240, 240 + 16), (255, 255, 255))
             tile.paste(broadcast, (0, 0))
@@ -85,7 +87,9 @@ def main() -> int:
     ImageDraw.Draw(sheet).text(
         (4, 256 * 2 + 4),
         f"keeper_rules, {args.perception} perception, shot to y = {SHOT.target_y_m:+.2f} m at {SHOT.speed_mps} m/s: "
-        f"{infos['keeper_0']['outcome']}", fill=(0, 0, 0))
+        f"{infos['keeper_0']['outcome']}",
+        fill=(0, 0, 0),
+    )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     sheet.save(args.out)
     print(f"{args.out}: outcome {infos['keeper_0']['outcome']}")

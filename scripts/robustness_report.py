@@ -139,8 +139,9 @@ def part_command_line(folder: Path) -> dict:
     for args, message in _bad_inputs(folder):
         counts["tried"] += 1
         try:
-            done = subprocess.run([sys.executable, "-m", "robosoccer.cli", *args], cwd=REPO, capture_output=True,
-                                  text=True, timeout=120)
+            done = subprocess.run(
+                [sys.executable, "-m", "robosoccer.cli", *args], cwd=REPO, capture_output=True, text=True, timeout=120
+            )
         except subprocess.TimeoutExpired:
             counts["hangs"] += 1
             continue
@@ -150,8 +151,19 @@ def part_command_line(folder: Path) -> dict:
 
 
 def _selfplay(out: Path, wait: bool = True):
-    command = [sys.executable, "-m", "robosoccer.cli", "selfplay", "--config", str(REPO / "configs" /
-               "selfplay_small.yaml"), "--out", str(out), "--no-progress", "--workers", "2"]
+    command = [
+        sys.executable,
+        "-m",
+        "robosoccer.cli",
+        "selfplay",
+        "--config",
+        str(REPO / "configs" / "selfplay_small.yaml"),
+        "--out",
+        str(out),
+        "--no-progress",
+        "--workers",
+        "2",
+    ]
     if wait:
         return subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=900)
     return subprocess.Popen(command, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -206,21 +218,27 @@ def main(argv: list[str] | None = None) -> int:
     parts = {}
     with tempfile.TemporaryDirectory(prefix="robosoccer-robustness-") as tmp:
         folder = Path(tmp)
-        for name, run in (("bad actions", lambda: part_actions(n_actions)),
-                          ("damaged replays", lambda: part_replays(n_replays, folder)),
-                          ("hostile policy files", lambda: part_policy_files(folder)),
-                          ("bad command lines", lambda: part_command_line(folder)),
-                          ("killed self-play runs", lambda: part_interruptions(folder, kills))):
+        for name, run in (
+            ("bad actions", lambda: part_actions(n_actions)),
+            ("damaged replays", lambda: part_replays(n_replays, folder)),
+            ("hostile policy files", lambda: part_policy_files(folder)),
+            ("bad command lines", lambda: part_command_line(folder)),
+            ("killed self-play runs", lambda: part_interruptions(folder, kills)),
+        ):
             started = time.perf_counter()
             parts[name] = run()
             print(f"{name}: {parts[name]} ({time.perf_counter() - started:.0f} s)", flush=True)
-    total = {key: sum(p.get(key, 0) for p in parts.values())
-             for key in ("tried", "handled", "crashes", "hangs", "files damaged", "rows lost")}
+    total = {
+        key: sum(p.get(key, 0) for p in parts.values())
+        for key in ("tried", "handled", "crashes", "hangs", "files damaged", "rows lost")
+    }
     print("\n| part | tried | handled | crashes | hangs | files damaged | data lost (rows) |")
     print("|---|---:|---:|---:|---:|---:|---:|")
     for name, p in [*parts.items(), ("all", total)]:
-        print(f"| {name} | {p['tried']} | {p['handled']} | {p['crashes']} | {p['hangs']} | "
-              f"{p.get('files damaged', 0)} | {p.get('rows lost', 0)} |")
+        print(
+            f"| {name} | {p['tried']} | {p['handled']} | {p['crashes']} | {p['hangs']} | "
+            f"{p.get('files damaged', 0)} | {p.get('rows lost', 0)} |"
+        )
     if args.json:
         Path(args.json).write_text(json.dumps({"parts": parts, "total": total}, indent=2) + "\n")
     bad = total["crashes"] + total["hangs"] + total["files damaged"] + total["rows lost"]

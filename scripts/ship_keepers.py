@@ -35,12 +35,22 @@ def main() -> int:
         target = POLICY_DIR / policy_path(run, agent).name
         written_by_save = ("policy", "card_format", "weights", "learner", "features")
         card = {k: v for k, v in keeper.card.items() if k not in written_by_save}
-        keeper.save(target, **card, trained_with_perception=args.perception,
-                    evaluation={"experiment": "fossel2010", "perception": args.perception,
-                                "shot_seed": results["seeds"]["eval_shots"], "env_seed": results["seeds"]["eval_envs"],
-                                **evaluation})
-        print(f"{target.relative_to(REPO)}: checkpoint at {card.get('episodes')} training shots, save rate on "
-              f"target {100 * evaluation['save_rate']:.1f}% ({args.perception} perception)")
+        keeper.save(
+            target,
+            **card,
+            trained_with_perception=args.perception,
+            evaluation={
+                "experiment": "fossel2010",
+                "perception": args.perception,
+                "shot_seed": results["seeds"]["eval_shots"],
+                "env_seed": results["seeds"]["eval_envs"],
+                **evaluation,
+            },
+        )
+        print(
+            f"{target.relative_to(REPO)}: checkpoint at {card.get('episodes')} training shots, save rate on "
+            f"target {100 * evaluation['save_rate']:.1f}% ({args.perception} perception)"
+        )
     return 0
 
 

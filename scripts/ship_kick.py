@@ -27,14 +27,19 @@ SPOTS = ("penalty_mark", "centre")
 
 
 def _table(results: dict) -> list[str]:
-    lines = ["| ball spot | kick | goals / trials | falls | outcomes | mean top speed (m/s) | mean distance (m) | "
-             "median direction error (deg) |", "|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "| ball spot | kick | goals / trials | falls | outcomes | mean top speed (m/s) | mean distance (m) | "
+        "median direction error (deg) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for spot, table in results.items():
         for controller, s in table.items():
             outcomes = ", ".join(f"{k} {v}" for k, v in s["outcomes"].items())
-            lines.append(f"| {spot} | {controller} | {s['goals']} / {s['trials']} | {s['falls']} | {outcomes} | "
-                         f"{s['mean_top_speed_mps']:.2f} | {s['mean_distance_m']:.2f} | "
-                         f"{s['median_direction_error_deg']:.1f} |")
+            lines.append(
+                f"| {spot} | {controller} | {s['goals']} / {s['trials']} | {s['falls']} | {outcomes} | "
+                f"{s['mean_top_speed_mps']:.2f} | {s['mean_distance_m']:.2f} | "
+                f"{s['median_direction_error_deg']:.1f} |"
+            )
     return lines
 
 
@@ -54,8 +59,9 @@ def main() -> int:
         results[spot], trials[spot] = summary(outcome), rows(outcome)
     wall_s = time.perf_counter() - started
     args.out.mkdir(parents=True, exist_ok=True)
-    write_atomically(args.out / "results.json", (json.dumps({"summary": results, "trials": trials}, indent=1)
-                                                 + "\n").encode())
+    write_atomically(
+        args.out / "results.json", (json.dumps({"summary": results, "trials": trials}, indent=1) + "\n").encode()
+    )
     card = learner.card
     validation = card.get("validation")
     s = card["learner"]
@@ -66,8 +72,12 @@ def main() -> int:
         f"({wall_s / 60:.1f} min). The learned kick: `{policy}`, the checkpoint after {card['episodes']} of "
         f"{card['training']['episodes']} training episodes (seed {card['seed']}; {s['algorithm']}, {s['selection']}, "
         f"alpha {s['alpha']} {s['alpha_schedule']}, gamma {s['gamma']})"
-        + (f"; its greedy replays earned {validation['mean_reward']:.0f} on average at that checkpoint" if validation
-           else "") + ".",
+        + (
+            f"; its greedy replays earned {validation['mean_reward']:.0f} on average at that checkpoint"
+            if validation
+            else ""
+        )
+        + ".",
         "",
         f"Each of {args.trials} trials puts the robot 0.153 m behind the ball and 0.049 m to its right, facing the "
         "goal, with 0.02 rad of seeded noise on every joint of its ready pose, the same for both kicks. A fall "
@@ -78,16 +88,29 @@ def main() -> int:
     ]
     write_atomically(args.out / "report.md", "\n".join(report).encode())
     target = POLICY_DIR / "kick_q.npz"
-    extra = {k: v for k, v in card.items() if k not in ("policy", "card_format", "weights", "learner", "env",
-                                                          "states")}
+    extra = {k: v for k, v in card.items() if k not in ("policy", "card_format", "weights", "learner", "env", "states")}
     learned = {spot: results[spot]["learned"] for spot in SPOTS}
-    learner.save(target, **extra, evaluation={
-        "script": "scripts/ship_kick.py", "trials": args.trials, "seed": args.seed, "pose_noise_rad": 0.02,
-        **{spot: {"goal_rate": s["goals"] / s["trials"], "falls": s["falls"], "outcomes": s["outcomes"],
-                  "mean_top_speed_mps": s["mean_top_speed_mps"], "mean_distance_m": s["mean_distance_m"]}
-           for spot, s in learned.items()},
-        "scripted_goal_rate": {spot: results[spot]["scripted"]["goals"] / args.trials for spot in SPOTS},
-    })
+    learner.save(
+        target,
+        **extra,
+        evaluation={
+            "script": "scripts/ship_kick.py",
+            "trials": args.trials,
+            "seed": args.seed,
+            "pose_noise_rad": 0.02,
+            **{
+                spot: {
+                    "goal_rate": s["goals"] / s["trials"],
+                    "falls": s["falls"],
+                    "outcomes": s["outcomes"],
+                    "mean_top_speed_mps": s["mean_top_speed_mps"],
+                    "mean_distance_m": s["mean_distance_m"],
+                }
+                for spot, s in learned.items()
+            },
+            "scripted_goal_rate": {spot: results[spot]["scripted"]["goals"] / args.trials for spot in SPOTS},
+        },
+    )
     print("\n".join(_table(results)))
     print(f"shipped {target.relative_to(REPO)}; report {args.out / 'report.md'}")
     return 0

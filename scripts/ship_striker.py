@@ -30,13 +30,15 @@ def main(argv: list[str] | None = None) -> int:
     target = POLICY_DIR / "striker_q.npz"
     shutil.copyfile(run / member["file"], target)
     card = json.loads((run / member["file"]).with_suffix(".json").read_text())
-    card.update({
-        "weights": target.name,
-        "trained_by": f"robosoccer selfplay --config configs/selfplay.yaml --out {run}",
-        "selfplay": yaml.safe_load((run / "config.yaml").read_text()),
-        "elo": round(member["rating"], 1),
-        "final_evaluation": [p for p in evaluation["pairings"] if p["striker"] == member["id"]],
-    })
+    card.update(
+        {
+            "weights": target.name,
+            "trained_by": f"robosoccer selfplay --config configs/selfplay.yaml --out {run}",
+            "selfplay": yaml.safe_load((run / "config.yaml").read_text()),
+            "elo": round(member["rating"], 1),
+            "final_evaluation": [p for p in evaluation["pairings"] if p["striker"] == member["id"]],
+        }
+    )
     write_atomically(target.with_suffix(".json"), (json.dumps(card, indent=2) + "\n").encode())
     QStriker.load(target)
     print(f"shipped {member['id']} of {run} as {target}")

@@ -102,8 +102,10 @@ def main() -> int:
         rate = passed / len(outcomes)
         if rate < protocol.required_rate:
             failed.append(label)
-        print(f"{label:<22} {protocol.promise:<42} {passed:>3}/{len(outcomes):<3} {rate:>6.0%} "
-              f"{protocol.required_rate:>6.0%}  {_summary(outcomes)}")
+        print(
+            f"{label:<22} {protocol.promise:<42} {passed:>3}/{len(outcomes):<3} {rate:>6.0%} "
+            f"{protocol.required_rate:>6.0%}  {_summary(outcomes)}"
+        )
         for outcome in outcomes:
             if not outcome.success:
                 print(f"{'':<22}   failed: {outcome.reason}")

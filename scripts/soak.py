@@ -78,17 +78,29 @@ def main(argv: list[str] | None = None) -> int:
         end_mb = rss_mb()  # before the env is closed: its world is part of what is measured
         bar.close()
         env.close()
-    figures = {"duels": played, "errors": len(errors), "first_errors": errors[:10], "outcomes": dict(outcomes),
-               "rss_start_mb": round(start_mb or end_mb, 1), "rss_end_mb": round(end_mb, 1),
-               "rss_growth_mb": round(end_mb - (start_mb or end_mb), 1),
-               "wall_s": round(time.perf_counter() - started, 1), "first_seed": args.first_seed,
-               "striker": args.striker, "keeper": args.keeper,
-               "max_cycles": args.max_cycles}
-    print(f"{played} duels ({args.striker} against {args.keeper}) in {figures['wall_s']:.0f} s: "
-          + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items())))
+    figures = {
+        "duels": played,
+        "errors": len(errors),
+        "first_errors": errors[:10],
+        "outcomes": dict(outcomes),
+        "rss_start_mb": round(start_mb or end_mb, 1),
+        "rss_end_mb": round(end_mb, 1),
+        "rss_growth_mb": round(end_mb - (start_mb or end_mb), 1),
+        "wall_s": round(time.perf_counter() - started, 1),
+        "first_seed": args.first_seed,
+        "striker": args.striker,
+        "keeper": args.keeper,
+        "max_cycles": args.max_cycles,
+    }
+    print(
+        f"{played} duels ({args.striker} against {args.keeper}) in {figures['wall_s']:.0f} s: "
+        + ", ".join(f"{k} {v}" for k, v in sorted(outcomes.items()))
+    )
     print(f"errors: {len(errors)}" + "".join(f"\n  {e}" for e in errors[:10]))
-    print(f"resident memory: {figures['rss_start_mb']} MB after the first duel, {figures['rss_end_mb']} MB at the "
-          f"end: {figures['rss_growth_mb']:+.1f} MB")
+    print(
+        f"resident memory: {figures['rss_start_mb']} MB after the first duel, {figures['rss_end_mb']} MB at the "
+        f"end: {figures['rss_growth_mb']:+.1f} MB"
+    )
     if args.json:
         Path(args.json).write_text(json.dumps(figures, indent=2) + "\n")
     return 1 if errors or figures["rss_growth_mb"] > args.max_growth_mb else 0

@@ -98,8 +98,12 @@ def table(tallies: dict[str, Tally]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("variants", nargs="+", metavar="NAME=VALUE[,NAME=VALUE...]",
-                        help="settings of one variant, e.g. solverResidualThreshold=3e-3")
+    parser.add_argument(
+        "variants",
+        nargs="+",
+        metavar="NAME=VALUE[,NAME=VALUE...]",
+        help="settings of one variant, e.g. solverResidualThreshold=3e-3",
+    )
     parser.add_argument("--duels", type=int, default=12, help="duel seeds each env plays (default 12)")
     parser.add_argument("--seed", type=int, default=0, help="the first duel seed (default 0)")
     args = parser.parse_args(argv)

@@ -34,8 +34,17 @@ from pathlib import Path
 
 import numpy as np
 
-STAGES = ("_simulate_control_step", "_physics_fault", "_imu", "_observe", "_info", "_check_agents", "_joint_targets",
-          "_skill_targets", "_rewards")
+STAGES = (
+    "_simulate_control_step",
+    "_physics_fault",
+    "_imu",
+    "_observe",
+    "_info",
+    "_check_agents",
+    "_joint_targets",
+    "_skill_targets",
+    "_rewards",
+)
 
 
 def _timed(totals: collections.Counter, name: str, function: Callable) -> Callable:
@@ -60,8 +69,10 @@ def _play(env, striker, keeper, steps: int, step: Callable) -> None:
             observations, infos = env.reset(seed=k)
             striker.reset(rng)
             keeper.reset(rng)
-        actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
-                   KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+        actions = {
+            STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
+            KEEPER: keeper.act(observations[KEEPER], infos[KEEPER]),
+        }
         observations, _, _, _, infos = step(actions)
 
 
@@ -163,6 +174,7 @@ def client_call_counts(mode: str, source: str, steps: int) -> dict[str, float]:
             if counting:
                 counts[name] += 1
             return function(*args, **kwargs)
+
         return call
 
     for name, function in list(vars(client).items()):
@@ -232,8 +244,13 @@ def contact_counts(duels: int) -> dict[str, float]:
     physics_steps = counts.pop("(physics steps)")
     apart = counts.pop("(apart)", 0)
     figures = {name: value / physics_steps for name, value in counts.most_common()}
-    return {"all points": sum(figures.values()), **figures, "of them apart": apart / physics_steps,
-            "widest gap (mm)": 1e3 * widest, "physics steps": float(physics_steps)}
+    return {
+        "all points": sum(figures.values()),
+        **figures,
+        "of them apart": apart / physics_steps,
+        "widest gap (mm)": 1e3 * widest,
+        "physics steps": float(physics_steps),
+    }
 
 
 def bullet_phase_costs(physics_steps: int = 200) -> dict[str, float]:
@@ -280,16 +297,29 @@ def bullet_phase_costs(physics_steps: int = 200) -> dict[str, float]:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--mode", choices=("joint", "skill"), default="joint")
-    parser.add_argument("--source", choices=("random", "scripted"), default="random",
-                        help="joint mode's actions (skill mode plays the scripted policies)")
+    parser.add_argument(
+        "--source",
+        choices=("random", "scripted"),
+        default="random",
+        help="joint mode's actions (skill mode plays the scripted policies)",
+    )
     parser.add_argument("--steps", type=int, default=2000, help="control steps to time (default 2000)")
     parser.add_argument("--bullet", action="store_true", help="also Bullet's own profile of 200 physics steps")
-    parser.add_argument("--camera", type=int, metavar="N",
-                        help="only this: N skill duels with camera perception, what the keeper's camera rendered")
-    parser.add_argument("--calls", action="store_true",
-                        help="only this: the env's PyBullet calls per control step, by function")
-    parser.add_argument("--contacts", type=int, metavar="N",
-                        help="only this: N skill duels with truth perception, contact points per physics step")
+    parser.add_argument(
+        "--camera",
+        type=int,
+        metavar="N",
+        help="only this: N skill duels with camera perception, what the keeper's camera rendered",
+    )
+    parser.add_argument(
+        "--calls", action="store_true", help="only this: the env's PyBullet calls per control step, by function"
+    )
+    parser.add_argument(
+        "--contacts",
+        type=int,
+        metavar="N",
+        help="only this: N skill duels with truth perception, contact points per physics step",
+    )
     args = parser.parse_args(argv)
     if args.steps < 1:
         parser.error("--steps must be at least 1")
@@ -297,8 +327,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.camera < 1:
             parser.error("--camera needs at least 1 duel")
         figures = camera_costs(args.camera)
-        print(f"{args.camera} camera duels: {figures.pop('real_time_factor'):.2f}x real time, "
-              f"{figures.pop('wall_s'):.1f} s")
+        print(
+            f"{args.camera} camera duels: {figures.pop('real_time_factor'):.2f}x real time, "
+            f"{figures.pop('wall_s'):.1f} s"
+        )
         for name, value in figures.items():
             print(f"  {name:34s} {value:8.2f}" if name.endswith(" s") else f"  {name:34s} {value:8d}")
         return 0
@@ -306,8 +338,10 @@ def main(argv: list[str] | None = None) -> int:
         if args.contacts < 1:
             parser.error("--contacts needs at least 1 duel")
         figures = contact_counts(args.contacts)
-        print(f"{args.contacts} truth duels, {figures.pop('physics steps'):.0f} physics steps; contact points per "
-              "physics step:")
+        print(
+            f"{args.contacts} truth duels, {figures.pop('physics steps'):.0f} physics steps; contact points per "
+            "physics step:"
+        )
         for name, value in figures.items():
             print(f"  {name:34s} {value:8.2f}")
         return 0
@@ -320,8 +354,10 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     whole, costs = env_stage_costs(args.mode, "scripted" if args.mode == "skill" else args.source, args.steps)
     physics = costs.get("physics", 0.0)
-    print(f"{args.mode} mode: {whole:.0f} us per control step, {physics:.0f} of them in stepSimulation, "
-          f"{whole - physics:.0f} the env's own")
+    print(
+        f"{args.mode} mode: {whole:.0f} us per control step, {physics:.0f} of them in stepSimulation, "
+        f"{whole - physics:.0f} the env's own"
+    )
     for name, value in costs.items():
         print(f"  {name:28s} {value:8.1f} us")
     if args.bullet:

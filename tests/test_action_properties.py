@@ -13,8 +13,9 @@ from robosoccer.sim.scene import KEEPER, STRIKER
 
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 FLOATS = st.floats(allow_nan=True, allow_infinity=True, width=32) | st.floats(-1e30, 1e30) | st.just(1e300)
-DTYPES = st.sampled_from([np.float32, np.float64, np.float16, np.int64, np.int8, np.uint8, np.bool_,
-                          np.complex64, np.object_])
+DTYPES = st.sampled_from(
+    [np.float32, np.float64, np.float16, np.int64, np.int8, np.uint8, np.bool_, np.complex64, np.object_]
+)
 
 
 def _cast(value: float, dtype) -> float:
@@ -25,8 +26,10 @@ def _cast(value: float, dtype) -> float:
 @st.composite
 def arrays(draw):
     dtype = draw(DTYPES)
-    shape = draw(st.sampled_from([(), (0,), (1,), (3,), (25,), (24,), (26,), (1, 25), (25, 1), (3, 1)])
-                 | hnp.array_shapes(max_dims=3, max_side=5))
+    shape = draw(
+        st.sampled_from([(), (0,), (1,), (3,), (25,), (24,), (26,), (1, 25), (25, 1), (3, 1)])
+        | hnp.array_shapes(max_dims=3, max_side=5)
+    )
     if np.dtype(dtype).kind == "f":
         return draw(hnp.arrays(dtype, shape, elements=FLOATS.map(lambda v: _cast(v, dtype))))
     if dtype is np.object_:
@@ -34,17 +37,26 @@ def arrays(draw):
     return draw(hnp.arrays(dtype, shape))
 
 
-ANYTHING = (arrays() | st.none() | st.text(max_size=3) | st.integers(-2**70, 2**70) | FLOATS
-            | st.lists(FLOATS, max_size=30) | st.lists(st.lists(FLOATS, max_size=3), max_size=3)
-            | st.dictionaries(st.text(max_size=2), st.integers(), max_size=2))
+ANYTHING = (
+    arrays()
+    | st.none()
+    | st.text(max_size=3)
+    | st.integers(-(2**70), 2**70)
+    | FLOATS
+    | st.lists(FLOATS, max_size=30)
+    | st.lists(st.lists(FLOATS, max_size=3), max_size=3)
+    | st.dictionaries(st.text(max_size=2), st.integers(), max_size=2)
+)
 AGENT_NAMES = st.sampled_from([STRIKER, KEEPER, "striker_1", "", "referee"]) | st.integers(-1, 3)
 
 
 @st.composite
 def action_dicts(draw, good):
     """Mostly both agents, sometimes one missing or an extra one; each value good or anything."""
-    names = draw(st.sampled_from([[STRIKER, KEEPER]] * 3 + [[STRIKER], [KEEPER], []])
-                 | st.lists(AGENT_NAMES, max_size=4, unique=True))
+    names = draw(
+        st.sampled_from([[STRIKER, KEEPER]] * 3 + [[STRIKER], [KEEPER], []])
+        | st.lists(AGENT_NAMES, max_size=4, unique=True)
+    )
     names = list(names) + draw(st.lists(AGENT_NAMES, max_size=1))
     return {name: (good[name] if name in good and draw(st.booleans()) else draw(ANYTHING)) for name in names}
 
@@ -95,12 +107,16 @@ def test_skill_mode_refuses_or_steps_finitely(skill_env, actions):
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(striker=hnp.arrays(np.float32, 25, elements=st.floats(-1e6, 1e6, width=32)),
-       keeper=hnp.arrays(np.float64, 25, elements=st.floats(-1e6, 1e6)))
+@given(
+    striker=hnp.arrays(np.float32, 25, elements=st.floats(-1e6, 1e6, width=32)),
+    keeper=hnp.arrays(np.float64, 25, elements=st.floats(-1e6, 1e6)),
+)
 def test_an_out_of_range_joint_action_steps_exactly_like_the_clipped_one(joint_env, striker, keeper):
     states = []
-    for actions in ({STRIKER: striker, KEEPER: keeper},
-                    {STRIKER: np.clip(striker, -1, 1), KEEPER: np.clip(keeper, -1, 1)}):
+    for actions in (
+        {STRIKER: striker, KEEPER: keeper},
+        {STRIKER: np.clip(striker, -1, 1), KEEPER: np.clip(keeper, -1, 1)},
+    ):
         joint_env.reset(seed=2)
         for _ in range(3):
             joint_env.step(actions)

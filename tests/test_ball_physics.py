@@ -111,8 +111,17 @@ def test_a_ball_dropped_on_a_robots_sole_rebounds_as_named():
     robot = Nao(world.client, pitch.ground_id)
     upside_down = world.client.getQuaternionFromEuler((math.pi, 0.0, 0.0))
     world.client.resetBasePositionAndOrientation(robot.body_id, (0.0, 0.0, 1.0), upside_down)
-    world.client.createConstraint(robot.body_id, -1, -1, -1, world.client.JOINT_FIXED, (0, 0, 0), (0, 0, 0),
-                                  (0.0, 0.0, 1.0), childFrameOrientation=upside_down)
+    world.client.createConstraint(
+        robot.body_id,
+        -1,
+        -1,
+        -1,
+        world.client.JOINT_FIXED,
+        (0, 0, 0),
+        (0, 0, 0),
+        (0.0, 0.0, 1.0),
+        childFrameOrientation=upside_down,
+    )
     robot.set_targets(robot.joint_positions())
     for _ in range(60):
         world.step()
@@ -163,8 +172,14 @@ def test_a_robot_drifting_in_the_air_keeps_its_momentum_no_numerical_damping():
 
 @pytest.mark.parametrize(
     ("key", "value"),
-    [("ball_carpet_friction", -0.1), ("ball_carpet_restitution", 1.2), ("ball_robot_restitution", -0.1),
-     ("carpet_deceleration_mps2", 0.05), ("carpet_deceleration_mps2", 2.0), ("link_damping", -0.01)],
+    [
+        ("ball_carpet_friction", -0.1),
+        ("ball_carpet_restitution", 1.2),
+        ("ball_robot_restitution", -0.1),
+        ("carpet_deceleration_mps2", 0.05),
+        ("carpet_deceleration_mps2", 2.0),
+        ("link_damping", -0.01),
+    ],
 )
 def test_physics_settings_out_of_range_are_refused_with_the_key_path(key, value):
     with pytest.raises(ConfigError, match=f"physics.{key}") as error:

@@ -23,9 +23,16 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
     assert figures["resets"]["reset_ms"] > 0 and figures["camera"]["sightings_per_s"] > 0
     assert figures["camera"]["frames_per_s"] > 0
     assert figures["workers"]["duels_per_s_2_workers"] > 0
-    assert set(figures["targets"]) == {"joint_env_over_bare", "skill_env_over_bare", "skill_truth_over_ceiling",
-                                       "skill_camera_real_time_factor", "reset_ms", "reset_memory_growth_mb",
-                                       "kick_training_400_s", "two_worker_speedup"}
+    assert set(figures["targets"]) == {
+        "joint_env_over_bare",
+        "skill_env_over_bare",
+        "skill_truth_over_ceiling",
+        "skill_camera_real_time_factor",
+        "reset_ms",
+        "reset_memory_growth_mb",
+        "kick_training_400_s",
+        "two_worker_speedup",
+    }
     assert all(t["met"] is None for t in figures["targets"].values())  # tiny samples: no verdict
     assert table(figures).splitlines()[-1].endswith("not judged (quick run)")
     # the same table from a full run's verdicts: each target's line says whether it was met
@@ -43,12 +50,16 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
 
 def _figures(over_bare, real_time, reset_ms, memory_mb, train_s, speedup, ceiling=5.0):
     """What ``_against_targets`` reads of a bench run."""
-    return {"quick": False, "joint_random": {"env_over_bare": over_bare},
-            "skill_scripted": {"env_over_bare": over_bare},
-            "duel_skill_truth": {"real_time_factor": real_time, "bare_real_time_factor": ceiling},
-            "duel_skill_camera": {"real_time_factor": real_time},
-            "resets": {"reset_ms": reset_ms, "reset_memory_growth_mb": memory_mb},
-            "kick_training": {"wall_s": train_s, "episodes": 400}, "workers": {"two_worker_speedup": speedup}}
+    return {
+        "quick": False,
+        "joint_random": {"env_over_bare": over_bare},
+        "skill_scripted": {"env_over_bare": over_bare},
+        "duel_skill_truth": {"real_time_factor": real_time, "bare_real_time_factor": ceiling},
+        "duel_skill_camera": {"real_time_factor": real_time},
+        "resets": {"reset_ms": reset_ms, "reset_memory_growth_mb": memory_mb},
+        "kick_training": {"wall_s": train_s, "episodes": 400},
+        "workers": {"two_worker_speedup": speedup},
+    }
 
 
 def test_a_full_runs_figures_are_judged_against_each_target_in_its_direction():
@@ -57,8 +68,9 @@ def test_a_full_runs_figures_are_judged_against_each_target_in_its_direction():
     assert set(good) == set(TARGETS)
     assert all(t["met"] is True for t in good.values()) and all(t["met"] is False for t in bad.values())
     # 2 training episodes in 0.45 s scale to 90 s for 400: met, judged on the scaled time
-    assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9),
-                             "kick_training": {"wall_s": 0.45, "episodes": 2}})["kick_training_400_s"]["met"]
+    assert _against_targets(
+        {**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9), "kick_training": {"wall_s": 0.45, "episodes": 2}}
+    )["kick_training_400_s"]["met"]
     assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9), "quick": True})["reset_ms"]["met"] is None
 
 
@@ -101,8 +113,11 @@ def test_step_costs_count_the_envs_pybullet_calls_and_the_contacts_bullet_solves
     assert calls["stepSimulation"] == 4
     assert "resetBasePositionAndOrientation" not in calls  # the resets' calls are not counted
     contacts = step_costs.contact_counts(1)
-    kinds = {k: v for k, v in contacts.items()
-             if k not in ("all points", "of them apart", "widest gap (mm)", "physics steps")}
+    kinds = {
+        k: v
+        for k, v in contacts.items()
+        if k not in ("all points", "of them apart", "widest gap (mm)", "physics steps")
+    }
     assert contacts["all points"] == sum(kinds.values())
     assert contacts["a foot on the ground"] > 4  # two robots on their feet most of the duel
     assert contacts["the ball on the ground"] > 0.5  # it lies or rolls most of the duel; a kick lifts it briefly
@@ -118,7 +133,9 @@ def test_solver_ab_plays_the_same_seeds_under_each_variant_and_says_whether_they
     import solver_ab
 
     assert solver_ab.parse_variant("solverResidualThreshold=3e-3,numSolverIterations=40") == {
-        "solverResidualThreshold": 0.003, "numSolverIterations": 40}
+        "solverResidualThreshold": 0.003,
+        "numSolverIterations": 40,
+    }
     for bad in ("numSolverIterations", "=3", "numSolverIterations=many"):
         with pytest.raises(ValueError, match="not name=value|not a number"):
             solver_ab.parse_variant(bad)
@@ -136,8 +153,10 @@ def test_solver_ab_plays_the_same_seeds_under_each_variant_and_says_whether_they
 def test_bench_against_a_commit_plays_the_same_duels_on_both_sides(monkeypatch):
     from robosoccer import bench_ab
 
-    one = [("striker_scripted v keeper_still", "striker_scripted", "keeper_still", {"action_mode": "skill"}),
-           ("drill v keeper_rules", "striker_scripted", "keeper_rules", bench_ab.DRILL_ENV)]
+    one = [
+        ("striker_scripted v keeper_still", "striker_scripted", "keeper_still", {"action_mode": "skill"}),
+        ("drill v keeper_rules", "striker_scripted", "keeper_rules", bench_ab.DRILL_ENV),
+    ]
     monkeypatch.setattr(bench_ab, "pairings", lambda: one)
     figures = bench_ab.run("HEAD", 1)
     assert [row["pairing"] for row in figures["pairings"]] == [label for label, *_ in one]

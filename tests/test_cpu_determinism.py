@@ -18,16 +18,21 @@ import pytest
 from tests.trajectory_hash import HASH_FILE, SKILL_HASH_FILE
 
 ROOT = Path(__file__).resolve().parents[1]
-KERNELS = [{"OPENBLAS_CORETYPE": core} for core in ("Haswell", "SkylakeX", "Prescott")] + [
-    {"ATEN_CPU_CAPABILITY": capability} for capability in ("default", "avx2")] + [
-    {"NPY_DISABLE_CPU_FEATURES": "X86_V3"}]  # numpy's own loops (sin, exp, ...) at their baseline kernels
+KERNELS = (
+    [{"OPENBLAS_CORETYPE": core} for core in ("Haswell", "SkylakeX", "Prescott")]
+    + [{"ATEN_CPU_CAPABILITY": capability} for capability in ("default", "avx2")]
+    + [{"NPY_DISABLE_CPU_FEATURES": "X86_V3"}]
+)  # numpy's own loops (sin, exp, ...) at their baseline kernels
 KERNEL_IDS = [next(iter(k.values())) for k in KERNELS]
 KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
 
 
 def _run(command: list[str], kernel: dict[str, str], cwd: Path = ROOT) -> subprocess.CompletedProcess:
-    environment = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_CORETYPE", "ATEN_CPU_CAPABILITY",
-                                                                   "NPY_DISABLE_CPU_FEATURES")}
+    environment = {
+        k: v
+        for k, v in os.environ.items()
+        if k not in ("OPENBLAS_CORETYPE", "ATEN_CPU_CAPABILITY", "NPY_DISABLE_CPU_FEATURES")
+    }
     return subprocess.run(command, capture_output=True, text=True, cwd=cwd, timeout=600, env={**environment, **kernel})
 
 
@@ -48,9 +53,28 @@ def keeper_replays(tmp_path_factory) -> list[Path]:
     paths = []
     for keeper in KEEPERS:
         path = folder / f"{keeper}.replay"
-        done = _run([sys.executable, "-m", "robosoccer.cli", "play", "--keeper", keeper, "--duels", "1", "--seed", "4",
-                     "--max-cycles", "240", "--set", "env.perception.mode=camera", "--replay", str(path)], {},
-                    cwd=folder)
+        done = _run(
+            [
+                sys.executable,
+                "-m",
+                "robosoccer.cli",
+                "play",
+                "--keeper",
+                keeper,
+                "--duels",
+                "1",
+                "--seed",
+                "4",
+                "--max-cycles",
+                "240",
+                "--set",
+                "env.perception.mode=camera",
+                "--replay",
+                str(path),
+            ],
+            {},
+            cwd=folder,
+        )
         assert done.returncode == 0, done.stderr[-2000:]
         paths.append(path)
     return paths
@@ -59,9 +83,11 @@ def keeper_replays(tmp_path_factory) -> list[Path]:
 @pytest.mark.slow
 @pytest.mark.parametrize("kernel", KERNELS, ids=KERNEL_IDS)
 def test_a_replay_of_each_shipped_keeper_verifies_under_every_kernel(keeper_replays, kernel):
-    code = ("import sys; from robosoccer.replay.format import load_replay; from robosoccer.replay.verify import "
-            "verify_replay; results = [verify_replay(load_replay(p)) for p in sys.argv[1:]]; "
-            "print(' '.join(str(r.exact) for r in results)); [print(r.summary()) for r in results if not r.exact]")
+    code = (
+        "import sys; from robosoccer.replay.format import load_replay; from robosoccer.replay.verify import "
+        "verify_replay; results = [verify_replay(load_replay(p)) for p in sys.argv[1:]]; "
+        "print(' '.join(str(r.exact) for r in results)); [print(r.summary()) for r in results if not r.exact]"
+    )
     done = _run([sys.executable, "-c", code, *map(str, keeper_replays)], kernel)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split()[:3] == ["True"] * 3, done.stdout[-2000:]
@@ -84,8 +110,10 @@ def test_the_exact_products_are_numpys_products_rounded_once():
 
 # Where a BLAS product is fine: offline fits whose results are committed, and robosoccer.exact's docstring.
 BLAS_ALLOWED = {"robosoccer/exact.py", "robosoccer/rules/kick_model.py", "robosoccer/train/kick_calibration.py"}
-BLAS_CALL = re.compile(r"\S\s+@\s+\S|\bnp\.(dot|matmul|einsum|inner|vdot|tensordot|linalg)\b|(?<!exact)\.dot\("
-                       r"|\btorch\.(mm|matmul)\b")
+BLAS_CALL = re.compile(
+    r"\S\s+@\s+\S|\bnp\.(dot|matmul|einsum|inner|vdot|tensordot|linalg)\b|(?<!exact)\.dot\("
+    r"|\btorch\.(mm|matmul)\b"
+)
 
 
 def test_no_module_on_the_way_to_observations_takes_a_blas_product():

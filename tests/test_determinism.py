@@ -13,9 +13,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def random_actions(n_steps, seed=11):
     rng = np.random.default_rng(seed)
-    return [
-        {a: rng.uniform(-1, 1, 25).astype(np.float32) for a in ("striker_0", "keeper_0")} for _ in range(n_steps)
-    ]
+    return [{a: rng.uniform(-1, 1, 25).astype(np.float32) for a in ("striker_0", "keeper_0")} for _ in range(n_steps)]
 
 
 def test_two_envs_one_seed_same_actions_equal_for_500_steps(make_env):
@@ -66,13 +64,17 @@ def test_fresh_process_reproduces_the_stored_trajectory_hash():
 def test_fresh_process_reproduces_the_stored_skill_duel_hash():
     """Skill mode, all three perceptions, infos included: what the speed work on sensing must not change."""
     done = subprocess.run(
-        [sys.executable, str(ROOT / "tests" / "trajectory_hash.py"), "--skill"], capture_output=True, text=True,
-        cwd=ROOT, timeout=600,
+        [sys.executable, str(ROOT / "tests" / "trajectory_hash.py"), "--skill"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=600,
     )
     assert done.returncode == 0, done.stderr
     printed = done.stdout.strip().splitlines()[-1]
     assert printed == SKILL_HASH_FILE.read_text().strip(), (
-        "regenerate with `python tests/trajectory_hash.py --skill --write` if intended")
+        "regenerate with `python tests/trajectory_hash.py --skill --write` if intended"
+    )
 
 
 def test_hash_is_sensitive_to_the_seed():

@@ -87,8 +87,7 @@ def test_a_sliding_or_flying_ball_is_not_called():
 
 def test_the_robots_are_read_only_when_the_path_allows_a_call():
     reads = []
-    early_outcome(*rolling(GOAL_LINE_X_M + 1.0, 0.0, -2.0, 0.0), False, GOAL, RULE,
-                  lambda: reads.append(1) or FAR_AWAY)
+    early_outcome(*rolling(GOAL_LINE_X_M + 1.0, 0.0, -2.0, 0.0), False, GOAL, RULE, lambda: reads.append(1) or FAR_AWAY)
     assert reads == []
 
 
@@ -104,8 +103,10 @@ def test_the_referee_ends_the_duel_only_with_decide_early():
 
 @pytest.mark.parametrize(
     ("shot", "expected"),
-    [({"start_x_m": GOAL_LINE_X_M + 3.0, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": 1.0}, SHORT),
-     ({"start_x_m": GOAL_LINE_X_M + 2.0, "start_y_m": 0.0, "target_y_m": 1.6, "speed_mps": 2.0}, WIDE)],
+    [
+        ({"start_x_m": GOAL_LINE_X_M + 3.0, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": 1.0}, SHORT),
+        ({"start_x_m": GOAL_LINE_X_M + 2.0, "start_y_m": 0.0, "target_y_m": 1.6, "speed_mps": 2.0}, WIDE),
+    ],
 )
 def test_in_the_env_the_early_call_comes_sooner_with_the_same_outcome(shot, expected):
     results = {}

@@ -86,9 +86,14 @@ def test_lines_are_painted_but_do_not_collide():
     def looks_like(colour, reference) -> bool:  # the renderer shades a flat surface seen from above
         return np.abs(colour / max(colour.max(), 1) - np.divide(reference, max(reference))).max() < 0.15
 
-    on_lines = [(field.PENALTY_MARK_X_M, 0.0), (0.0, 1.0), (field.GOAL_LINE_X_M, 1.0),
-                (-field.GOAL_LINE_X_M, -2.5), (1.0, field.FIELD_WIDTH_M / 2),
-                (0.0, field.CENTRE_CIRCLE_DIAMETER_M / 2)]
+    on_lines = [
+        (field.PENALTY_MARK_X_M, 0.0),
+        (0.0, 1.0),
+        (field.GOAL_LINE_X_M, 1.0),
+        (-field.GOAL_LINE_X_M, -2.5),
+        (1.0, field.FIELD_WIDTH_M / 2),
+        (0.0, field.CENTRE_CIRCLE_DIAMETER_M / 2),
+    ]
     between_lines = [(field.PENALTY_MARK_X_M + 0.3, 0.0), (-1.0, 1.0), (2.0, -2.0), (0.3, 0.3)]
     for x, y in on_lines:
         assert looks_like(_colour_below(world.client, x, y), white), (x, y)

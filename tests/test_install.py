@@ -34,33 +34,71 @@ def installed(tmp_path_factory) -> Path:
         else:
             shutil.copy(REPO / name, source / name)
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check", "--quiet"]
-    subprocess.run([*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(root / "dist"), str(source)],
-                   check=True, capture_output=True)
+    subprocess.run(
+        [*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(root / "dist"), str(source)],
+        check=True,
+        capture_output=True,
+    )
     (wheel,) = (root / "dist").glob("robosoccer-*.whl")
     venv = root / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True)
-    subprocess.run([*pip, "--python", str(_venv_python(venv)), "install", "--no-deps", "--no-index", str(wheel)],
-                   check=True, capture_output=True)
-    site = subprocess.run([_venv_python(venv), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-                          check=True, capture_output=True, text=True).stdout.strip()
+    subprocess.run(
+        [*pip, "--python", str(_venv_python(venv)), "install", "--no-deps", "--no-index", str(wheel)],
+        check=True,
+        capture_output=True,
+    )
+    site = subprocess.run(
+        [_venv_python(venv), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.strip()
     (Path(site) / "dependencies.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
     return venv
 
 
 @pytest.mark.slow
 def test_the_installed_wheel_plays_a_duel_from_another_directory(installed, tmp_path):
-    where = subprocess.run([_venv_python(installed), "-c", "import robosoccer.resources as r, robosoccer.sim.motions"
-                            " as m; print(r.data_dir('urdf')); print(r.data_dir('policies')); print(m.MOTION_DIR)"],
-                           cwd=tmp_path, check=True, capture_output=True, text=True).stdout.split()
+    where = subprocess.run(
+        [
+            _venv_python(installed),
+            "-c",
+            "import robosoccer.resources as r, robosoccer.sim.motions"
+            " as m; print(r.data_dir('urdf')); print(r.data_dir('policies')); print(m.MOTION_DIR)",
+        ],
+        cwd=tmp_path,
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.split()
     assert len(where) == 3 and all(Path(p).is_relative_to(installed) for p in where), where
-    played = subprocess.run([installed / "bin" / "robosoccer", "play", "--duels", "1", "--no-replay"], cwd=tmp_path,
-                            capture_output=True, text=True, timeout=600)
+    played = subprocess.run(
+        [installed / "bin" / "robosoccer", "play", "--duels", "1", "--no-replay"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert played.returncode == 0, played.stderr
     assert re.search(r"duel 1/1 \(seed 0\): (goal|save|wide|short|timeout)", played.stdout)
     assert "score: goal" in played.stdout
     # a documented config by its repository path, from a directory without one: the shipped copy
-    shown = subprocess.run([installed / "bin" / "robosoccer", "play", "--config", "configs/match.yaml", "--duels",
-                            "1", "--no-replay", "--max-cycles", "5"], cwd=tmp_path, capture_output=True, text=True)
+    shown = subprocess.run(
+        [
+            installed / "bin" / "robosoccer",
+            "play",
+            "--config",
+            "configs/match.yaml",
+            "--duels",
+            "1",
+            "--no-replay",
+            "--max-cycles",
+            "5",
+        ],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
     assert shown.returncode == 0, shown.stderr
 
 

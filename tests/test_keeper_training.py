@@ -20,8 +20,10 @@ REPO = Path(__file__).resolve().parents[1]
 
 
 def small(agent, episodes, **extra):
-    return validate(KeeperTrainConfig, {"agent": agent, "episodes": episodes, "checkpoint_every": 3,
-                                        "dqn": {"learn_starts": 5}, **extra})
+    return validate(
+        KeeperTrainConfig,
+        {"agent": agent, "episodes": episodes, "checkpoint_every": 3, "dqn": {"learn_starts": 5}, **extra},
+    )
 
 
 @pytest.mark.slow
@@ -40,8 +42,11 @@ def test_a_resumed_run_equals_an_uninterrupted_one(tmp_path, agent, validation_s
         assert card["episodes"] == progress["best_episode"]  # the policy is the best validated checkpoint
     assert summary.episodes == 7 and summary.curve_path.exists() and summary.policy_path.exists()
     card = json.loads(summary.policy_path.with_suffix(".json").read_text())
-    assert card["policy"] == agent and card["seed"] == 0 and card["episodes"] == (7 if not validation_shots
-                                                                                   else card["episodes"])
+    assert (
+        card["policy"] == agent
+        and card["seed"] == 0
+        and card["episodes"] == (7 if not validation_shots else card["episodes"])
+    )
     with pytest.raises(RunDirError, match="another config"):
         train_keeper(small(agent, 7, seed=5), tmp_path / "parts", progress=False)
 
@@ -72,8 +77,18 @@ def test_sigint_checkpoints_after_the_shot_in_play_and_the_run_resumes(tmp_path)
     config = tmp_path / "k.yaml"
     config.write_text("agent: keeper_q\nepisodes: 200\ncheckpoint_every: 100\n")
     run = tmp_path / "run"
-    command = [sys.executable, "-m", "robosoccer.cli", "train", "keeper", "--config", str(config), "--out", str(run),
-               "--no-progress"]
+    command = [
+        sys.executable,
+        "-m",
+        "robosoccer.cli",
+        "train",
+        "keeper",
+        "--config",
+        str(config),
+        "--out",
+        str(run),
+        "--no-progress",
+    ]
     process = subprocess.Popen(command, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     csv_path = run / "episodes.csv"
     deadline = time.monotonic() + 120
@@ -92,13 +107,30 @@ def test_sigint_checkpoints_after_the_shot_in_play_and_the_run_resumes(tmp_path)
 def test_the_fossel2010_experiment_at_a_small_budget_writes_its_report(tmp_path):
     out = tmp_path / "fossel"
     env = {**os.environ, "PYTHONWARNINGS": "ignore"}
-    command = [sys.executable, "-m", "robosoccer.cli", "experiment", "fossel2010", "--config",
-               str(REPO / "configs" / "fossel2010_small.yaml"), "--out", str(out), "--workers", "2", "--no-progress"]
+    command = [
+        sys.executable,
+        "-m",
+        "robosoccer.cli",
+        "experiment",
+        "fossel2010",
+        "--config",
+        str(REPO / "configs" / "fossel2010_small.yaml"),
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+        "--no-progress",
+    ]
     done = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=600, env=env)
     assert done.returncode == 0, done.stderr[-2000:]
     report = (out / "report.md").read_text()
-    for heading in ("## (a) epsilon-greedy vs softmax", "## (b) Q-learning vs hard-coded vs DQN", "## Findings",
-                    "## Config", "Seeds:"):
+    for heading in (
+        "## (a) epsilon-greedy vs softmax",
+        "## (b) Q-learning vs hard-coded vs DQN",
+        "## Findings",
+        "## Config",
+        "Seeds:",
+    ):
         assert heading in report
     for figure in ("fig7_goals.png", "fig8_cumulated_q.png", "fig9_save_rates.png"):
         assert f"({figure})" in report and (out / figure).stat().st_size > 5000
@@ -117,12 +149,15 @@ def test_the_fossel2010_experiment_at_a_small_budget_writes_its_report(tmp_path)
     assert again.returncode == 0 and "report:" in again.stdout
 
 
-@pytest.mark.parametrize(("text", "message"), [
-    ('x: !!python/object/apply:os.system ["touch {marker}"]\n', "not valid YAML (line 1"),
-    ("agent: keeper_q\nepisodes: [1\n", "not valid YAML"),
-    ("agent: keeper_q\nq:\n  alpha: 2\n", "q.alpha"),
-    ("agent: keeper_q\nbogus: 1\n", "bogus"),
-])
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ('x: !!python/object/apply:os.system ["touch {marker}"]\n', "not valid YAML (line 1"),
+        ("agent: keeper_q\nepisodes: [1\n", "not valid YAML"),
+        ("agent: keeper_q\nq:\n  alpha: 2\n", "q.alpha"),
+        ("agent: keeper_q\nbogus: 1\n", "bogus"),
+    ],
+)
 def test_bad_and_hostile_configs_are_refused_in_one_line(tmp_path, capsys, text, message):
     marker = tmp_path / "marker"
     config = tmp_path / "k.yaml"
@@ -146,8 +181,18 @@ def test_a_killed_run_loses_only_the_shots_since_its_checkpoint_and_resumes_to_t
     whole = tmp_path / "whole"
     assert main(["train", "keeper", "--config", str(config), "--out", str(whole), "--no-progress"]) == 0
     run = tmp_path / "run"
-    command = [sys.executable, "-m", "robosoccer.cli", "train", "keeper", "--config", str(config), "--out", str(run),
-               "--no-progress"]
+    command = [
+        sys.executable,
+        "-m",
+        "robosoccer.cli",
+        "train",
+        "keeper",
+        "--config",
+        str(config),
+        "--out",
+        str(run),
+        "--no-progress",
+    ]
     process = subprocess.Popen(command, cwd=REPO, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and process.poll() is None:

@@ -19,15 +19,33 @@ from robosoccer.rules.shots import Shot, ShotError, shot_list
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 
-def keeper_info(posture="standing", deciding=True, ball_xy=(-3.5, 0.0), velocity=(-1.5, 0.0), impact=0.0,
-                keeper_xy=(-4.37, 0.0), time_s=0.5):
+def keeper_info(
+    posture="standing",
+    deciding=True,
+    ball_xy=(-3.5, 0.0),
+    velocity=(-1.5, 0.0),
+    impact=0.0,
+    keeper_xy=(-4.37, 0.0),
+    time_s=0.5,
+):
     approaching = impact is not None
     return {
-        "deciding": deciding, "posture": posture, "action_mask": action_mask(posture), "time_s": time_s,
-        "ball": {"seen": True, "age_s": 0.0, "position_xy": ball_xy, "velocity_xy": velocity,
-                 "speed_mps": math.hypot(*velocity), "approaching": approaching, "impact_y_m": impact,
-                 "impact_offset_m": None if impact is None else impact - keeper_xy[1], "keeper_xy": keeper_xy,
-                 "distance_to_line_m": ball_xy[0] + 4.5},
+        "deciding": deciding,
+        "posture": posture,
+        "action_mask": action_mask(posture),
+        "time_s": time_s,
+        "ball": {
+            "seen": True,
+            "age_s": 0.0,
+            "position_xy": ball_xy,
+            "velocity_xy": velocity,
+            "speed_mps": math.hypot(*velocity),
+            "approaching": approaching,
+            "impact_y_m": impact,
+            "impact_offset_m": None if impact is None else impact - keeper_xy[1],
+            "keeper_xy": keeper_xy,
+            "distance_to_line_m": ball_xy[0] + 4.5,
+        },
     }
 
 
@@ -42,14 +60,17 @@ def test_shot_lists_are_common_random_numbers():
     assert all(0.8 <= s.speed_mps <= 1.8 for s in shots)
 
 
-@pytest.mark.parametrize(("value", "message"), [
-    ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0}, "missing"),
-    ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": "fast"}, "numbers"),
-    ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": math.nan}, "finite"),
-    ({"start_x_m": -4.4, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": 1.0}, "in front of the goal line"),
-    ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": -1.0}, "speed_mps"),
-    ("a shot", "Shot or a dict"),
-])
+@pytest.mark.parametrize(
+    ("value", "message"),
+    [
+        ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0}, "missing"),
+        ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": "fast"}, "numbers"),
+        ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": math.nan}, "finite"),
+        ({"start_x_m": -4.4, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": 1.0}, "in front of the goal line"),
+        ({"start_x_m": -3.2, "start_y_m": 0.0, "target_y_m": 0.0, "speed_mps": -1.0}, "speed_mps"),
+        ("a shot", "Shot or a dict"),
+    ],
+)
 def test_bad_shots_are_refused_with_the_field_named(value, message):
     with pytest.raises(ShotError, match=message):
         Shot.from_value(value)
@@ -127,15 +148,18 @@ def test_a_pickled_keeper_table_never_runs(tmp_path):
 
 
 # --- keeper_rules -----------------------------------------------------------------------------------
-@pytest.mark.parametrize(("case", "info", "action"), [
-    ("wide of the goal: watch", keeper_info(ball_xy=(-4.0, 0.5), impact=1.2), "stand_still"),
-    ("too slow to come in", keeper_info(ball_xy=(-4.0, 0.0), velocity=(-0.1, 0.0), impact=0.5), "stand_still"),
-    ("still far: wait", keeper_info(ball_xy=(-2.5, 0.0), velocity=(-1.0, 0.0), impact=0.5), "stand_still"),
-    ("close, to its left: dive left", keeper_info(ball_xy=(-3.8, 0.2), impact=0.5), "dive_left"),
-    ("close, to its right: dive right", keeper_info(ball_xy=(-3.8, -0.2), impact=-0.4), "dive_right"),
-    ("at its body: hold", keeper_info(ball_xy=(-3.8, 0.0), impact=0.05), "stand_still"),
-    ("lying after a save: stand up", keeper_info(posture="lying_left", impact=None), "stand_up"),
-])
+@pytest.mark.parametrize(
+    ("case", "info", "action"),
+    [
+        ("wide of the goal: watch", keeper_info(ball_xy=(-4.0, 0.5), impact=1.2), "stand_still"),
+        ("too slow to come in", keeper_info(ball_xy=(-4.0, 0.0), velocity=(-0.1, 0.0), impact=0.5), "stand_still"),
+        ("still far: wait", keeper_info(ball_xy=(-2.5, 0.0), velocity=(-1.0, 0.0), impact=0.5), "stand_still"),
+        ("close, to its left: dive left", keeper_info(ball_xy=(-3.8, 0.2), impact=0.5), "dive_left"),
+        ("close, to its right: dive right", keeper_info(ball_xy=(-3.8, -0.2), impact=-0.4), "dive_right"),
+        ("at its body: hold", keeper_info(ball_xy=(-3.8, 0.0), impact=0.05), "stand_still"),
+        ("lying after a save: stand up", keeper_info(posture="lying_left", impact=None), "stand_up"),
+    ],
+)
 def test_keeper_rules_steps(case, info, action):
     keeper = RulesKeeper()
     keeper.reset(np.random.default_rng(0))
@@ -146,8 +170,9 @@ def test_keeper_rules_clears_a_ball_lying_beside_it_then_gets_up():
     keeper = RulesKeeper()
     keeper.reset(np.random.default_rng(0))
     keeper.act(None, keeper_info(ball_xy=(-3.8, 0.2), impact=0.5))  # dives: step 3
-    lying = keeper_info(posture="lying_left", ball_xy=(-4.3, 0.3), velocity=(0.0, 0.0), impact=None,
-                        keeper_xy=(-4.37, 0.25))
+    lying = keeper_info(
+        posture="lying_left", ball_xy=(-4.3, 0.3), velocity=(0.0, 0.0), impact=None, keeper_xy=(-4.37, 0.25)
+    )
     assert keeper.act(None, lying) == ACTION["roll_left"]  # step 4
     assert keeper.act(None, {**lying, "posture": "lying_front"}) == ACTION["stand_up"]  # step 5
 
@@ -192,7 +217,10 @@ def test_dqn_save_load_and_a_mismatched_network_is_refused(tmp_path):
 def test_training_configs_fill_in_the_drill_and_refuse_other_envs():
     config = validate(KeeperTrainConfig, {"env": {"perception": {"mode": "noisy"}}})
     assert (config.env.shooter, config.env.reward_profile, config.env.perception.mode) == (
-        "launcher", "fossel2010", "noisy")
+        "launcher",
+        "fossel2010",
+        "noisy",
+    )
     with pytest.raises(ConfigError, match="shooter 'launcher'"):
         validate(KeeperTrainConfig, {"env": {"shooter": "striker"}})
     with pytest.raises(ConfigError, match="q.tau"):

@@ -16,8 +16,11 @@ SHORT = KickEnvConfig(learner_steps=8, hold_s=0.2, roll_max_s=2.0)
 
 
 def _action(first, first_step, second, second_step):
-    return next(i for i, a in enumerate(KICK_ACTIONS)
-                if (a.first, a.first_step, a.second, a.second_step) == (first, first_step, second, second_step))
+    return next(
+        i
+        for i, a in enumerate(KICK_ACTIONS)
+        if (a.first, a.first_step, a.second, a.second_step) == (first, first_step, second, second_step)
+    )
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +51,12 @@ def test_spaces_and_the_papers_set_up(env):
     assert abs(math.remainder(env.scene.robot.torso_rpy()[2] - math.pi, 2 * math.pi)) < 0.05
     assert env.scene.robot.foot_contacts()[1]  # after the weight shift: on the right foot
     assert info["joint_angles_rad"].shape == (5,) and set(info["reward_terms"]) == {
-        "zmp", "unsupported", "fall", "shot", "goal"}
+        "zmp",
+        "unsupported",
+        "fall",
+        "shot",
+        "goal",
+    }
 
 
 def test_resets_are_identical(env):

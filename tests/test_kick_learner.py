@@ -23,8 +23,14 @@ class ChainEnv:
     def _info(self, reward_terms):
         mask = np.ones(N_KICK_ACTIONS, dtype=bool)
         mask[79] = False
-        return {"action_mask": mask, "reward_terms": reward_terms, "ball_top_speed_mps": 0.0, "outcome": "short",
-                "ball_distance_m": 0.0, "straightness": 0.0}
+        return {
+            "action_mask": mask,
+            "reward_terms": reward_terms,
+            "ball_top_speed_mps": 0.0,
+            "outcome": "short",
+            "ball_distance_m": 0.0,
+            "straightness": 0.0,
+        }
 
     def reset(self, seed=None):
         self.t = 0
@@ -37,8 +43,9 @@ class ChainEnv:
 
 
 def _learner(algorithm, **settings):
-    return KickLearner(KickLearnerConfig(algorithm=algorithm, selection="epsilon_soft", alpha=0.5, gamma=0.9,
-                                         epsilon=0.0, **settings))
+    return KickLearner(
+        KickLearnerConfig(algorithm=algorithm, selection="epsilon_soft", alpha=0.5, gamma=0.9, epsilon=0.0, **settings)
+    )
 
 
 def test_q_learning_updates_along_an_episode_by_hand():
@@ -85,8 +92,8 @@ def test_playing_greedily_does_not_learn():
 def test_epsilon_schedules():
     greedy = KickLearner(KickLearnerConfig(selection="epsilon_greedy", epsilon=0.1))
     assert greedy.epsilon(0) == 0.1
-    assert greedy.epsilon(100) == pytest.approx(0.1 * 0.995 ** 100)  # 0.5% less after every episode
-    assert greedy.epsilon(400) == pytest.approx(0.1 * 0.995 ** 400) and greedy.epsilon(400) < 0.014
+    assert greedy.epsilon(100) == pytest.approx(0.1 * 0.995**100)  # 0.5% less after every episode
+    assert greedy.epsilon(400) == pytest.approx(0.1 * 0.995**400) and greedy.epsilon(400) < 0.014
     soft = KickLearner(KickLearnerConfig(selection="epsilon_soft", epsilon=0.1))
     assert soft.epsilon(0) == soft.epsilon(400) == 0.1
     assert KickLearner(KickLearnerConfig(selection="softmax")).epsilon(10) == 0.0
@@ -99,7 +106,7 @@ def test_learning_rate_schedules_come_from_the_config():
         for _ in range(3):
             learner.table.q_learning_update((0,) * 6, 0, 1.0, None)
     assert constant.table.learning_rate((0,) * 6) == 0.9
-    assert decreasing.table.learning_rate((0,) * 6) == pytest.approx(0.9 ** 4)
+    assert decreasing.table.learning_rate((0,) * 6) == pytest.approx(0.9**4)
 
 
 def test_save_and_load_keep_the_settings(tmp_path):
@@ -137,8 +144,14 @@ def test_a_pickled_kick_table_is_refused_and_runs_nothing(tmp_path):
 
     learner = KickLearner()
     learner.save(tmp_path / "kick.npz")
-    np.savez(tmp_path / "kick.npz", states=np.array([Payload()], dtype=object), values=np.zeros((1, 80)),
-             visits=np.zeros(1, dtype=np.int64), settings=np.array([0.9, 0.9]), alpha_schedule=np.array("constant"))
+    np.savez(
+        tmp_path / "kick.npz",
+        states=np.array([Payload()], dtype=object),
+        values=np.zeros((1, 80)),
+        visits=np.zeros(1, dtype=np.int64),
+        settings=np.array([0.9, 0.9]),
+        alpha_schedule=np.array("constant"),
+    )
     with pytest.raises(PolicyFileError, match="not a Q-table"):
         KickLearner.load(tmp_path / "kick.npz")
     assert not marker.exists()

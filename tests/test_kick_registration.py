@@ -9,16 +9,22 @@ import sys
 
 import pytest
 
-MAKE = ("env = gymnasium.make({id!r}); observation, info = env.reset(seed=0); "
-        "print(type(env.unwrapped).__name__, env.observation_space.contains(observation)); env.close()")
+MAKE = (
+    "env = gymnasium.make({id!r}); observation, info = env.reset(seed=0); "
+    "print(type(env.unwrapped).__name__, env.observation_space.contains(observation)); env.close()"
+)
 
 
-@pytest.mark.parametrize("code", [
-    "import gymnasium, robosoccer; " + MAKE.format(id="robosoccer/Kick-v0"),
-    "import gymnasium; " + MAKE.format(id="robosoccer:robosoccer/Kick-v0"),
-    "import gymnasium, importlib.metadata as m; (plugin,) = [e for e in m.entry_points(group='gymnasium.envs') "
-    "if e.name == 'robosoccer']; plugin.load()(); " + MAKE.format(id="robosoccer/Kick-v0"),
-], ids=["import robosoccer", "module:id", "entry point"])
+@pytest.mark.parametrize(
+    "code",
+    [
+        "import gymnasium, robosoccer; " + MAKE.format(id="robosoccer/Kick-v0"),
+        "import gymnasium; " + MAKE.format(id="robosoccer:robosoccer/Kick-v0"),
+        "import gymnasium, importlib.metadata as m; (plugin,) = [e for e in m.entry_points(group='gymnasium.envs') "
+        "if e.name == 'robosoccer']; plugin.load()(); " + MAKE.format(id="robosoccer/Kick-v0"),
+    ],
+    ids=["import robosoccer", "module:id", "entry point"],
+)
 def test_kick_v0_is_made_without_importing_its_module(code, tmp_path):
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert done.returncode == 0, done.stderr

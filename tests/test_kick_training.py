@@ -81,8 +81,20 @@ def test_the_grid_config_refuses_repeats():
 @pytest.mark.slow
 def test_small_claes2009_grid_in_two_workers_and_its_report(tmp_path):
     out = tmp_path / "claes"
-    command = [sys.executable, "-m", "robosoccer.cli", "experiment", "claes2009", "--config",
-               str(REPO / "configs" / "claes2009_small.yaml"), "--out", str(out), "--workers", "2", "--no-progress"]
+    command = [
+        sys.executable,
+        "-m",
+        "robosoccer.cli",
+        "experiment",
+        "claes2009",
+        "--config",
+        str(REPO / "configs" / "claes2009_small.yaml"),
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+        "--no-progress",
+    ]
     result = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr
     report = (out / "report.md").read_text()
@@ -150,8 +162,12 @@ def test_the_kick_comparison_plays_both_kicks_from_the_same_start(tmp_path):
 
     policy = train_kick(tiny(2), tmp_path / "run", progress=False).policy_path
     results = compare_kicks(str(policy), trials=2, seed=4)
-    assert [(r.controller, r.trial) for r in results] == [("scripted", 0), ("learned", 0), ("scripted", 1),
-                                                          ("learned", 1)]
+    assert [(r.controller, r.trial) for r in results] == [
+        ("scripted", 0),
+        ("learned", 0),
+        ("scripted", 1),
+        ("learned", 1),
+    ]
     table = summary(results)
     # The scripted kick from the penalty mark scores (the skill's own promise: at least 3 m, within 10 deg).
     assert table["scripted"]["goals"] == 2 and table["scripted"]["falls"] == 0

@@ -27,8 +27,10 @@ def test_buckets_and_unsupported_moves():
     assert not ok and stuck.tolist() == [0.8, 0.3, 0.1, 0.1, 0.1]
     mask = buckets.supported(np.array([0.8, 0.3, 0.1, 0.1, 0.1]))  # joint 0 at the top, 2-4 at the bottom
     for action, allowed in zip(KICK_ACTIONS, mask, strict=True):
-        blocked = any((j == 0 and s > 0) or (j >= 2 and s < 0)
-                      for j, s in ((action.first, action.first_step), (action.second, action.second_step)))
+        blocked = any(
+            (j == 0 and s > 0) or (j >= 2 and s < 0)
+            for j, s in ((action.first, action.first_step), (action.second, action.second_step))
+        )
         assert allowed == (not blocked)
     # allowed directions per joint: 1, 2, 1, 1, 1; ordered pairs: 6 ** 2 - (1 + 4 + 1 + 1 + 1)
     assert mask.sum() == 28

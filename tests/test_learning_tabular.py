@@ -120,8 +120,14 @@ def test_a_pickled_payload_is_refused(tmp_path):
             return (pathlib.Path.touch, (marker,))
 
     path = tmp_path / "evil.npz"
-    np.savez(path, states=np.array([Payload()], dtype=object), values=np.zeros((1, 2)),
-             visits=np.zeros(1), settings=np.array([0.5, 0.5]), alpha_schedule=np.array("constant"))
+    np.savez(
+        path,
+        states=np.array([Payload()], dtype=object),
+        values=np.zeros((1, 2)),
+        visits=np.zeros(1),
+        settings=np.array([0.5, 0.5]),
+        alpha_schedule=np.array("constant"),
+    )
     with pytest.raises(QTableError, match="not a Q-table file"):
         QTable.load(path)
     assert not marker.exists()
@@ -131,8 +137,10 @@ def test_learning_imports_no_physics():
     import subprocess
     import sys
 
-    code = ("import sys, robosoccer.learning.qtable, robosoccer.learning.selection, robosoccer.learning.rspso, "
-            "robosoccer.learning.kick_mdp; "
-            "print('pybullet' in sys.modules, 'robosoccer.envs' in sys.modules)")
+    code = (
+        "import sys, robosoccer.learning.qtable, robosoccer.learning.selection, robosoccer.learning.rspso, "
+        "robosoccer.learning.kick_mdp; "
+        "print('pybullet' in sys.modules, 'robosoccer.envs' in sys.modules)"
+    )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert done.stdout.split() == ["False", "False"]

@@ -6,8 +6,9 @@ import pytest
 from robosoccer.train.optimisers import FUNCTIONS, compare, markdown_table, pyswarms_global_best
 
 
-@pytest.mark.parametrize(("name", "minimum"), [("sphere", 0.0), ("rosenbrock", 1.0), ("rastrigin", 0.0),
-                                               ("ackley", 0.0)])
+@pytest.mark.parametrize(
+    ("name", "minimum"), [("sphere", 0.0), ("rosenbrock", 1.0), ("rastrigin", 0.0), ("ackley", 0.0)]
+)
 def test_each_function_is_zero_at_its_minimum_and_positive_nearby(name, minimum):
     f = FUNCTIONS[name].f
     for dims in (2, 5):
@@ -19,7 +20,11 @@ def test_each_function_is_zero_at_its_minimum_and_positive_nearby(name, minimum)
 def test_the_comparison_gives_a_row_per_function_and_dimension():
     rows = compare(functions=("sphere", "rastrigin"), dims=(2, 3), seeds=3, budget_per_dim=60, particles=6)
     assert [(r["problem"], r["dims"], r["budget"]) for r in rows] == [
-        ("sphere", 2, 120), ("sphere", 3, 180), ("rastrigin", 2, 120), ("rastrigin", 3, 180)]
+        ("sphere", 2, 120),
+        ("sphere", 3, 180),
+        ("rastrigin", 2, 120),
+        ("rastrigin", 3, 180),
+    ]
     for row in rows:
         for optimiser in ("rspso", "pso", "pyswarms"):
             stats = row[optimiser]

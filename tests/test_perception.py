@@ -152,8 +152,9 @@ def test_keeper_perception_reset_resets_the_camera_order(keeper_camera):
     from robosoccer.perception.keeper_view import KeeperPerception
 
     scene, _ = keeper_camera
-    perception = KeeperPerception(PerceptionConfig(mode="camera"), scene.client, scene.robots["keeper_0"],
-                                  scene.ball.body_id)
+    perception = KeeperPerception(
+        PerceptionConfig(mode="camera"), scene.client, scene.robots["keeper_0"], scene.ball.body_id
+    )
     scene.ball.reset((-3.45, 0.05, 0.05))
     perception.sample(0.0, np.random.default_rng(0))
     assert perception.camera._first is CAMERA_BOTTOM
@@ -172,7 +173,7 @@ def test_a_window_renders_the_same_pixels_as_the_whole_image(fresh_camera, mount
     whole = camera.render(mount)
     for window in (Window(40, 30, 48, 48), Window(0, 0, 160, 120), Window(100, 70, 60, 50), Window(13, 57, 37, 29)):
         part = camera.render(mount, window)
-        crop = whole[window.row:window.row + window.height, window.column:window.column + window.width]
+        crop = whole[window.row : window.row + window.height, window.column : window.column + window.width]
         assert part.shape == crop.shape and np.array_equal(part, crop)
 
 
@@ -184,8 +185,14 @@ def test_looking_finds_the_blob_the_whole_image_shows(keeper_camera, monkeypatch
     camera = HeadCamera(scene.client, scene.robots["keeper_0"], ball_body_id=scene.ball.body_id)
     renders = {"window": 0, "whole": 0}
     render = camera._render
-    monkeypatch.setattr(camera, "_render", lambda pose, window: renders.__setitem__(
-        "window" if window else "whole", renders["window" if window else "whole"] + 1) or render(pose, window))
+    monkeypatch.setattr(
+        camera,
+        "_render",
+        lambda pose, window: (
+            renders.__setitem__("window" if window else "whole", renders["window" if window else "whole"] + 1)
+            or render(pose, window)
+        ),
+    )
     rng = np.random.default_rng(7)
     skipped = seen = 0
     # a ball rolling about in front of, beside and behind the keeper (at x = -4.4, facing +x)

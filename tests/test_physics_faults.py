@@ -7,11 +7,14 @@ import pytest
 from robosoccer.sim.scene import KEEPER, STRIKER
 
 
-@pytest.mark.parametrize(("spoil", "reason"), [
-    (lambda c, ball: c.resetBaseVelocity(ball, [float("nan"), 0.0, 0.0], [0.0, 0.0, 0.0]), "non-finite"),
-    (lambda c, ball: c.resetBasePositionAndOrientation(ball, [1e6, 0.0, 0.1], [0, 0, 0, 1]), "flew more than"),
-    (lambda c, ball: c.resetBaseVelocity(ball, [400.0, 0.0, 0.0], [0.0, 0.0, 0.0]), "faster than"),
-])
+@pytest.mark.parametrize(
+    ("spoil", "reason"),
+    [
+        (lambda c, ball: c.resetBaseVelocity(ball, [float("nan"), 0.0, 0.0], [0.0, 0.0, 0.0]), "non-finite"),
+        (lambda c, ball: c.resetBasePositionAndOrientation(ball, [1e6, 0.0, 0.1], [0, 0, 0, 1]), "flew more than"),
+        (lambda c, ball: c.resetBaseVelocity(ball, [400.0, 0.0, 0.0], [0.0, 0.0, 0.0]), "faster than"),
+    ],
+)
 def test_a_broken_world_aborts_the_duel_and_the_next_reset_is_clean(make_env, spoil, reason):
     env = make_env(config={"action_mode": "skill"})
     env.reset(seed=3)

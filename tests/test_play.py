@@ -23,8 +23,10 @@ def test_scripted_striker_reaches_and_pushes_the_ball_towards_the_goal(make_env)
     striker, keeper = ScriptedStriker(env.control_dt_s), StandingPolicy()
     fastest = 0.0
     while env.agents and env.scene.time_s < 3.0:
-        actions = {"striker_0": striker.act(observations["striker_0"], infos["striker_0"]),
-                   "keeper_0": keeper.act(observations["keeper_0"], infos["keeper_0"])}
+        actions = {
+            "striker_0": striker.act(observations["striker_0"], infos["striker_0"]),
+            "keeper_0": keeper.act(observations["keeper_0"], infos["keeper_0"]),
+        }
         observations, _, _, _, infos = env.step(actions)
         fastest = max(fastest, float(np.linalg.norm(env.scene.ball.velocity())))
     touches = env.scene.ball.touches
@@ -72,8 +74,11 @@ def test_play_refuses_policies_of_two_modes(capsys):
 
 
 def test_bad_input_exits_non_zero_with_one_line_and_no_traceback():
-    done = subprocess.run([sys.executable, "-m", "robosoccer.cli", "play", "--config", "/no/such/file.yaml"],
-                          capture_output=True, text=True)
+    done = subprocess.run(
+        [sys.executable, "-m", "robosoccer.cli", "play", "--config", "/no/such/file.yaml"],
+        capture_output=True,
+        text=True,
+    )
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert done.stderr.count("\n") == 1 and "cannot read config /no/such/file.yaml" in done.stderr
 
@@ -99,10 +104,14 @@ def _bad_inputs(tmp: Path) -> list[tuple[list[str], str]]:
         (["play", "--keeper", "nobody"], "invalid choice: 'nobody'"),
         (["play", "--duels", "0"], "expected a positive integer, got 0"),
         (["play", "--set", "duels"], "expected key.path=value"),
-        (["play", "--no-replay", "--set", "env.learned_kick=" + str(tmp / "damaged.npz"), "--kick", "learned"],
-         "damaged.npz: not a Q-table file"),
-        (["play", "--no-replay", "--set", "env.learned_kick=" + str(tmp / "badcard.npz"), "--kick", "learned"],
-         "badcard.json: not a readable policy card"),
+        (
+            ["play", "--no-replay", "--set", "env.learned_kick=" + str(tmp / "damaged.npz"), "--kick", "learned"],
+            "damaged.npz: not a Q-table file",
+        ),
+        (
+            ["play", "--no-replay", "--set", "env.learned_kick=" + str(tmp / "badcard.npz"), "--kick", "learned"],
+            "badcard.json: not a readable policy card",
+        ),
         (["train", "keeper", "--config", str(REPO / "configs" / "kick_q.yaml")], "Extra inputs are not permitted"),
         (["train", "keeper"], "the following arguments are required: --config"),
         (["selfplay", "--config", small, "--out", str(tmp / "other_run")], "another config"),
@@ -130,9 +139,11 @@ def test_bad_config_names_the_key(tmp_path, capsys):
     config.write_text("env:\n  start:\n    keeper_y_m: {low: 1.0, high: 0.0}\n")
     assert main(["play", "--config", str(config)]) == 2
     assert "env.start.keeper_y_m" in capsys.readouterr().err
-    for text, message in (("duels: 0\n", "duels: Input should be greater than or equal to 1"),  # out of range
-                          ("duels: many\n", "duels: Input should be a valid integer"),  # a wrong type
-                          ("env:\n  max_cycle: 3\n", "env.max_cycle: Extra inputs are not permitted")):  # unknown
+    for text, message in (
+        ("duels: 0\n", "duels: Input should be greater than or equal to 1"),  # out of range
+        ("duels: many\n", "duels: Input should be a valid integer"),  # a wrong type
+        ("env:\n  max_cycle: 3\n", "env.max_cycle: Extra inputs are not permitted"),
+    ):  # unknown
         config.write_text(text)
         assert main(["play", "--config", str(config)]) == 2
         error = capsys.readouterr().err
@@ -147,13 +158,23 @@ def test_every_shipped_config_validates_with_its_model():
 
     from robosoccer import config as models
 
-    model_of = {"penalty": models.PenaltyEnvConfig, "match": models.MatchConfig, "shootout": models.ShootoutConfig,
-                "keeper_q": models.KeeperTrainConfig, "keeper_dqn": models.KeeperTrainConfig,
-                "kick_q": models.KickTrainConfig, "kick_policy": models.KickTrainConfig,
-                "fossel2010": models.Fossel2010Config, "fossel2010_small": models.Fossel2010Config,
-                "claes2009": models.Claes2009Config, "claes2009_small": models.Claes2009Config,
-                "rspso2020": models.Rspso2020Config, "rspso2020_small": models.Rspso2020Config,
-                "selfplay": models.SelfPlayConfig, "selfplay_small": models.SelfPlayConfig}
+    model_of = {
+        "penalty": models.PenaltyEnvConfig,
+        "match": models.MatchConfig,
+        "shootout": models.ShootoutConfig,
+        "keeper_q": models.KeeperTrainConfig,
+        "keeper_dqn": models.KeeperTrainConfig,
+        "kick_q": models.KickTrainConfig,
+        "kick_policy": models.KickTrainConfig,
+        "fossel2010": models.Fossel2010Config,
+        "fossel2010_small": models.Fossel2010Config,
+        "claes2009": models.Claes2009Config,
+        "claes2009_small": models.Claes2009Config,
+        "rspso2020": models.Rspso2020Config,
+        "rspso2020_small": models.Rspso2020Config,
+        "selfplay": models.SelfPlayConfig,
+        "selfplay_small": models.SelfPlayConfig,
+    }
     paths = sorted((Path(__file__).resolve().parents[1] / "configs").glob("*.yaml"))
     assert {p.stem for p in paths} == set(model_of)  # a new config file needs its model named here
     for path in paths:
@@ -179,10 +200,27 @@ def test_set_overrides_any_config_value_and_names_a_bad_key(tmp_path, capsys):
     config = load_yaml(None, KeeperTrainConfig, ["episodes=7", "q.alpha=0.25", "env.perception.mode=noisy"])
     assert (config.episodes, config.q.alpha, config.env.perception.mode) == (7, 0.25, "noisy")
     assert apply_overrides({"a": {"b": 1}}, ["a.c=[1, 2]"]) == {"a": {"b": 1, "c": [1, 2]}}
-    for override, message in (("q.alpah=1", "q.alpah: Extra inputs"), ("episodes=0", "episodes: Input should be"),
-                              ("episodes", "expected key.path=value"), ("episodes.x=1", "episodes is a value")):
-        assert main(["train", "keeper", "--config", "configs/keeper_q.yaml", "--out", str(tmp_path / "r"),
-                     "--set", override]) == 2
+    for override, message in (
+        ("q.alpah=1", "q.alpah: Extra inputs"),
+        ("episodes=0", "episodes: Input should be"),
+        ("episodes", "expected key.path=value"),
+        ("episodes.x=1", "episodes is a value"),
+    ):
+        assert (
+            main(
+                [
+                    "train",
+                    "keeper",
+                    "--config",
+                    "configs/keeper_q.yaml",
+                    "--out",
+                    str(tmp_path / "r"),
+                    "--set",
+                    override,
+                ]
+            )
+            == 2
+        )
         error = capsys.readouterr().err
         assert error.count("\n") == 1 and message in error, error
     assert not (tmp_path / "r").exists()

@@ -20,7 +20,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 def _python_blocks(path: Path, after: str = "") -> list[str]:
     text = path.read_text()
-    return re.findall(r"```python\n(.*?)```", text[text.index(after):], re.S)
+    return re.findall(r"```python\n(.*?)```", text[text.index(after) :], re.S)
 
 
 def _what_happened(result: dict) -> list[tuple]:
@@ -29,8 +29,25 @@ def _what_happened(result: dict) -> list[tuple]:
 
 @pytest.mark.slow
 def test_play_match_gives_what_the_command_line_writes(tmp_path, capsys):
-    assert main(["play", "--striker", "striker_scripted", "--keeper", "keeper_q", "--duels", "2", "--seed", "3",
-                 "--no-replay", "--json", str(tmp_path / "cli.json")]) == 0
+    assert (
+        main(
+            [
+                "play",
+                "--striker",
+                "striker_scripted",
+                "--keeper",
+                "keeper_q",
+                "--duels",
+                "2",
+                "--seed",
+                "3",
+                "--no-replay",
+                "--json",
+                str(tmp_path / "cli.json"),
+            ]
+        )
+        == 0
+    )
     capsys.readouterr()
     from_cli = json.loads((tmp_path / "cli.json").read_text())
     result = robosoccer.play_match(striker="striker_scripted", keeper="keeper_q", duels=2, seed=3)
@@ -39,8 +56,10 @@ def test_play_match_gives_what_the_command_line_writes(tmp_path, capsys):
 
 
 def test_two_policies_of_different_action_modes_are_refused_naming_both():
-    with pytest.raises(UnknownPolicyError, match="striker 'scripted_kick' needs action mode 'joint' but keeper "
-                                                 "'keeper_q' needs 'skill'"):
+    with pytest.raises(
+        UnknownPolicyError,
+        match="striker 'scripted_kick' needs action mode 'joint' but keeper 'keeper_q' needs 'skill'",
+    ):
         robosoccer.play_match(striker="scripted_kick", keeper="keeper_q", duels=1)
     with pytest.raises(ValueError, match="keeper 'stand' needs 'joint'"):
         robosoccer.play_match(striker="rspso_striker", keeper=StandingPolicy(), duels=1)
@@ -67,8 +86,7 @@ def test_the_hand_written_keeper_of_docs_policies_runs_and_explains_itself(capsy
     from robosoccer.replay.format import load_replay
 
     path = tmp_path / "mine.replay"
-    robosoccer.play_match(striker="striker_scripted", keeper=namespace["DivingKeeper"](), duels=1, seed=1,
-                          replay=path)
+    robosoccer.play_match(striker="striker_scripted", keeper=namespace["DivingKeeper"](), duels=1, seed=1, replay=path)
     decisions = load_replay(path).duels[0].decisions
     keeper = [d["decision"] for d in decisions if d["agent"] == "keeper_0"]
     assert keeper and all("reason" in d for d in keeper)

@@ -40,8 +40,13 @@ class Capture:
 
     @staticmethod
     def _poses(env):
-        return np.concatenate([env.scene.ball.recorded_pose(), env.scene.robots[STRIKER].recorded_pose(),
-                               env.scene.robots[KEEPER].recorded_pose()])
+        return np.concatenate(
+            [
+                env.scene.ball.recorded_pose(),
+                env.scene.robots[STRIKER].recorded_pose(),
+                env.scene.robots[KEEPER].recorded_pose(),
+            ]
+        )
 
 
 @pytest.fixture(scope="module")
@@ -54,8 +59,9 @@ def recorded(tmp_path_factory):
     env.observers.append(capture)
     striker, keeper = make_policy("striker_scripted", env, STRIKER), make_policy("keeper_rules", env, KEEPER)
     path = tmp_path_factory.mktemp("replay") / "two.replay"
-    recorder = ReplayRecorder(path, env, match={"striker": "striker_scripted", "keeper": "keeper_rules"},
-                              chunk_frames=100)
+    recorder = ReplayRecorder(
+        path, env, match={"striker": "striker_scripted", "keeper": "keeper_rules"}, chunk_frames=100
+    )
     result = play_duels(env, striker, keeper, 2, seed=4, recorder=recorder)
     recorder.finish({"outcomes": [d.outcome for d in result.duels]})
     env.close()
@@ -66,18 +72,22 @@ def test_a_recording_loads_back_as_it_was_played(recorded):
     path, capture, result = recorded
     replay = load_replay(path)
     assert replay.complete and len(replay.duels) == 2 and not partial_path(path).exists()
-    for duel, frames, actions, played in zip(replay.duels, capture.frames, capture.actions, result.duels,
-                                             strict=True):
-        poses = np.concatenate([duel.arrays[k] for k in ("ball", "striker_base", "striker_joints", "keeper_base",
-                                                         "keeper_joints")], axis=1)
+    for duel, frames, actions, played in zip(replay.duels, capture.frames, capture.actions, result.duels, strict=True):
+        poses = np.concatenate(
+            [duel.arrays[k] for k in ("ball", "striker_base", "striker_joints", "keeper_base", "keeper_joints")], axis=1
+        )
         assert np.array_equal(poses, np.array(frames))  # every frame, bit for bit
         assert np.array_equal(duel.arrays["striker_action"][1:], np.array([a[STRIKER] for a in actions]))
         assert np.array_equal(duel.arrays["keeper_action"][1:], np.array([a[KEEPER] for a in actions]))
         assert not duel.arrays["acted"][0] and duel.arrays["acted"][1:].all()
         touches = [(e["who"], e["time_s"]) for e in duel.events if e["type"] == "touch"]
         assert touches == [tuple(t) for t in played.touches]
-        assert duel.events[-1] == {"frame": duel.frames - 1, "type": "outcome", "outcome": played.outcome,
-                                   "time_s": pytest.approx(duel.arrays["time_s"][-1])}
+        assert duel.events[-1] == {
+            "frame": duel.frames - 1,
+            "type": "outcome",
+            "outcome": played.outcome,
+            "time_s": pytest.approx(duel.arrays["time_s"][-1]),
+        }
         assert duel.end["outcome"] == played.outcome and duel.start["seed"] == played.seed
         assert duel.start["striker"] == "striker_scripted" and duel.start["keeper"] == "keeper_rules"
         assert any(d["agent"] == KEEPER for d in duel.decisions)  # the keeper's choices, with their frames
@@ -133,8 +143,11 @@ def test_damaged_files_are_refused_with_a_clear_message(recorded, tmp_path):
     with pytest.raises(ReplayError, match="not a complete replay.*CRC"):
         load_replay(flipped)
     old_version = tmp_path / "v0.replay"
-    _rewrite(path, old_version, lambda name, d: json.dumps({**json.loads(d), "version": 0}).encode()
-             if name == "header.json" else d)
+    _rewrite(
+        path,
+        old_version,
+        lambda name, d: json.dumps({**json.loads(d), "version": 0}).encode() if name == "header.json" else d,
+    )
     with pytest.raises(ReplayError, match="replay version 0; this robosoccer reads version 1"):
         load_replay(old_version)
     stranger = tmp_path / "stranger.replay"

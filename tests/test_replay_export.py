@@ -37,8 +37,24 @@ def test_gif_and_mp4_have_the_expected_frames_and_pictures(short_replay, tmp_pat
     assert expected == len(range(0, n, 6)) + (1 if (n - 1) % 6 else 0)  # every 6th of 60 Hz, and the last
     gif, mp4 = tmp_path / "short.gif", tmp_path / "short.mp4"
     for out in (gif, mp4):
-        assert main(["replay", "export", str(short_replay), "-o", str(out), "--fps", "10", "--width", "160",
-                     "--height", "120"]) == 0
+        assert (
+            main(
+                [
+                    "replay",
+                    "export",
+                    str(short_replay),
+                    "-o",
+                    str(out),
+                    "--fps",
+                    "10",
+                    "--width",
+                    "160",
+                    "--height",
+                    "120",
+                ]
+            )
+            == 0
+        )
     with Image.open(gif) as picture:
         assert picture.n_frames == expected and picture.size == (160, 120)
         picture.seek(expected // 2)
@@ -65,11 +81,25 @@ def test_the_html_page_shows_the_robots_and_the_ball_in_headless_chromium(short_
     text = page.read_text()
     assert "<script" in text and "plotly" in text.lower() and "<script src=" not in text  # self-contained
     shot = tmp_path / "shot.png"
-    subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--use-gl=angle",
-                    "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--hide-scrollbars",
-                    "--window-size=1150,720",
-                    "--virtual-time-budget=15000", f"--screenshot={shot}", page.as_uri()],
-                   check=True, capture_output=True, timeout=120)
+    subprocess.run(
+        [
+            chromium,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--use-gl=angle",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--hide-scrollbars",
+            "--window-size=1150,720",
+            "--virtual-time-budget=15000",
+            f"--screenshot={shot}",
+            page.as_uri(),
+        ],
+        check=True,
+        capture_output=True,
+        timeout=120,
+    )
     image = np.asarray(Image.open(shot).convert("RGB"))
     assert _colour_pixels(image, TEAM_COLOURS[STRIKER]) > 50  # the striker's stick figure
     assert _colour_pixels(image, TEAM_COLOURS[KEEPER]) > 50  # the keeper's
@@ -89,11 +119,13 @@ def test_the_default_match_leaves_a_replay_that_verifies(tmp_path, capsys):
 def test_the_command_line_refuses_bad_replays_in_one_line(tmp_path, capsys):
     junk = tmp_path / "junk.replay"
     junk.write_bytes(b"not a zip at all")
-    cases = [(["replay", "info", str(tmp_path / "none.replay")], "cannot read replay"),
-             (["replay", "verify", str(junk)], "not a complete replay"),
-             (["replay", "export", str(junk), "-o", str(tmp_path / "x.gif")], "not a complete replay"),
-             (["replay", "export", str(junk), "-o", str(tmp_path / "x.gif"), "--fps", "500"], "not a complete"),
-             (["play", "--duels", "1", "--replay", str(tmp_path / "x.zip")], "ends in .replay")]
+    cases = [
+        (["replay", "info", str(tmp_path / "none.replay")], "cannot read replay"),
+        (["replay", "verify", str(junk)], "not a complete replay"),
+        (["replay", "export", str(junk), "-o", str(tmp_path / "x.gif")], "not a complete replay"),
+        (["replay", "export", str(junk), "-o", str(tmp_path / "x.gif"), "--fps", "500"], "not a complete"),
+        (["play", "--duels", "1", "--replay", str(tmp_path / "x.zip")], "ends in .replay"),
+    ]
     for args, message in cases:
         assert main(args) == 2
         error = capsys.readouterr().err

@@ -16,8 +16,19 @@ import pytest
 from robosoccer.cli import main
 from robosoccer.replay.format import ZipAppender, end_name, load_replay, partial_path
 
-PLAY = ["play", "--striker", "striker_scripted", "--keeper", "keeper_rules", "--duels", "3", "--seed", "5",
-        "--max-cycles", "150"]
+PLAY = [
+    "play",
+    "--striker",
+    "striker_scripted",
+    "--keeper",
+    "keeper_rules",
+    "--duels",
+    "3",
+    "--seed",
+    "5",
+    "--max-cycles",
+    "150",
+]
 
 
 def _fill_the_disk_at(monkeypatch, size: int) -> None:

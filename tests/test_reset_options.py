@@ -34,12 +34,15 @@ def test_an_empty_goal_duel_is_scored_without_a_keeper(make_env):
     assert not env._keeper_asleep
 
 
-@pytest.mark.parametrize(("options", "message"), [
-    ({"keeper": "gone"}, "aside"),
-    ({"ball_xy": (0.0, 9.0)}, "on the pitch"),
-    ({"ball_xy": "here"}, "two numbers"),
-    ({"ball_xy": (float("nan"), 0.0)}, "on the pitch"),
-])
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        ({"keeper": "gone"}, "aside"),
+        ({"ball_xy": (0.0, 9.0)}, "on the pitch"),
+        ({"ball_xy": "here"}, "two numbers"),
+        ({"ball_xy": (float("nan"), 0.0)}, "on the pitch"),
+    ],
+)
 def test_bad_reset_options_are_refused(make_env, options, message):
     env = make_env(config={"action_mode": "skill"})
     with pytest.raises(ValueError, match=message):

@@ -18,16 +18,15 @@ TOLERANCE = 1e-3  # distance to the true minimum
 
 
 def sphere(x):
-    return float(np.sum(x ** 2))
+    return float(np.sum(x**2))
 
 
 def shifted_rastrigin(x):
     z = x - SHIFT
-    return float(10 * len(z) + np.sum(z ** 2 - 10 * np.cos(2 * np.pi * z)))
+    return float(10 * len(z) + np.sum(z**2 - 10 * np.cos(2 * np.pi * z)))
 
 
-@pytest.mark.parametrize(("f", "bound", "minimum"), [(sphere, 5.0, np.zeros(2)),
-                                                     (shifted_rastrigin, 5.12, SHIFT)])
+@pytest.mark.parametrize(("f", "bound", "minimum"), [(sphere, 5.0, np.zeros(2)), (shifted_rastrigin, 5.12, SHIFT)])
 def test_rspso_finds_the_minimum_for_every_one_of_20_seeds(f, bound, minimum):
     optimiser = RSPSO(RSPSOSettings(particles=40))
     for seed in range(20):
@@ -51,7 +50,8 @@ def test_the_row_is_normalised_with_a_floor():
     row = normalise_row(np.array([3.68, 0.2, 0.2, 0.2, 0.2]), floor=0.02)
     assert row == pytest.approx([0.92, 0.02, 0.02, 0.02, 0.02])  # 0.02 + (1 - 5 * 0.02) * shifted / sum
     assert normalise_row(np.array([-1.82, 0.2, 0.6]), floor=0.1) == pytest.approx(
-        [0.1, 0.1 + 0.7 * 2.02 / 4.44, 0.1 + 0.7 * 2.42 / 4.44])
+        [0.1, 0.1 + 0.7 * 2.02 / 4.44, 0.1 + 0.7 * 2.42 / 4.44]
+    )
     assert normalise_row(np.full(4, 7.0), floor=0.1) == pytest.approx(np.full(4, 0.25))
 
 
@@ -75,17 +75,21 @@ def test_the_tables_stay_normalised_and_every_move_is_counted():
 
 def test_stop_conditions():
     early = RSPSO(RSPSOSettings(particles=10, target=1e-2)).minimise(
-        sphere, np.full(2, -5.0), np.full(2, 5.0), 10000, np.random.default_rng(0))
+        sphere, np.full(2, -5.0), np.full(2, 5.0), 10000, np.random.default_rng(0)
+    )
     assert early.stopped_by == "target" and early.best_f <= 1e-2 and early.evaluations < 10000
     flat = pso(lambda x: 1.0, np.full(2, -1.0), np.full(2, 1.0), 10000, np.random.default_rng(0), patience=5)
     assert flat.stopped_by == "patience" and flat.iterations == 5
 
 
-@pytest.mark.parametrize(("low", "high", "budget", "message"), [
-    (np.zeros(2), np.ones(2), 5, "budget"),
-    (np.zeros(2), np.zeros(2), 100, "exceed"),
-    (np.zeros((2, 2)), np.ones((2, 2)), 100, "1-D"),
-])
+@pytest.mark.parametrize(
+    ("low", "high", "budget", "message"),
+    [
+        (np.zeros(2), np.ones(2), 5, "budget"),
+        (np.zeros(2), np.zeros(2), 100, "exceed"),
+        (np.zeros((2, 2)), np.ones((2, 2)), 100, "1-D"),
+    ],
+)
 def test_bad_problems_are_refused(low, high, budget, message):
     with pytest.raises(ValueError, match=message):
         RSPSO(RSPSOSettings(particles=10)).minimise(sphere, low, high, budget, np.random.default_rng(0))

@@ -23,14 +23,32 @@ OPTIMISERS = ("RSPSO", "PSO", "pyswarms GlobalBestPSO")
 def test_the_small_experiment_writes_a_complete_report_and_resumes(tmp_path):
     out = tmp_path / "rspso"
     env = {**os.environ, "PYTHONWARNINGS": "ignore"}
-    command = [sys.executable, "-m", "robosoccer.cli", "experiment", "rspso2020", "--config",
-               str(REPO / "configs" / "rspso2020_small.yaml"), "--out", str(out), "--workers", "2", "--no-progress"]
+    command = [
+        sys.executable,
+        "-m",
+        "robosoccer.cli",
+        "experiment",
+        "rspso2020",
+        "--config",
+        str(REPO / "configs" / "rspso2020_small.yaml"),
+        "--out",
+        str(out),
+        "--workers",
+        "2",
+        "--no-progress",
+    ]
     done = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=600, env=env)
     assert done.returncode == 0, done.stderr[-2000:]
     report = (out / "report.md").read_text()
-    for heading in ("## Success rate by distance", "### Against the paper's figures",
-                    "## RSPSO against plain PSO and pyswarms", "### Standard test functions",
-                    "### The aiming objective", "## Config", "Seeds:"):
+    for heading in (
+        "## Success rate by distance",
+        "### Against the paper's figures",
+        "## RSPSO against plain PSO and pyswarms",
+        "### Standard test functions",
+        "### The aiming objective",
+        "## Config",
+        "Seeds:",
+    ):
         assert heading in report
     for distance in ("| 0.15 |", "| 1.5 |"):
         assert distance in report
@@ -70,15 +88,18 @@ def test_shots_lie_at_their_distance_and_seeds_do_not_depend_on_the_opponent():
     assert len(seeds) == 150  # every (distance, shot) its own seed, the same for every opponent
 
 
-@pytest.mark.parametrize(("data", "message"), [
-    ({"distances_m": [0.0, 1.0]}, "distances_m"),
-    ({"angles_deg": [80]}, "angles_deg"),
-    ({"distances_m": [3.5], "angles_deg": [75]}, "touch line"),
-    ({"opponents": ["empty", "empty"]}, "opponents"),
-    ({"env": {"shooter": "launcher"}}, "shooter"),
-    ({"striker": {"min_power": 1.5}}, "striker.min_power"),
-    ({"optimisers": {"dims": [2], "budget_per_dim": 5, "particles": 20}}, "budget_per_dim"),
-])
+@pytest.mark.parametrize(
+    ("data", "message"),
+    [
+        ({"distances_m": [0.0, 1.0]}, "distances_m"),
+        ({"angles_deg": [80]}, "angles_deg"),
+        ({"distances_m": [3.5], "angles_deg": [75]}, "touch line"),
+        ({"opponents": ["empty", "empty"]}, "opponents"),
+        ({"env": {"shooter": "launcher"}}, "shooter"),
+        ({"striker": {"min_power": 1.5}}, "striker.min_power"),
+        ({"optimisers": {"dims": [2], "budget_per_dim": 5, "particles": 20}}, "budget_per_dim"),
+    ],
+)
 def test_bad_configs_name_what_is_wrong(data, message):
     with pytest.raises(ConfigError, match=message):
         validate(Rspso2020Config, data)

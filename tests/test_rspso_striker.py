@@ -51,8 +51,10 @@ def test_the_shipped_striker_plays_a_duel(make_env):
     striker.reset(np.random.default_rng(3))
     keeper.reset(np.random.default_rng(4))
     while env.agents:
-        actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
-                   KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+        actions = {
+            STRIKER: striker.act(observations[STRIKER], infos[STRIKER]),
+            KEEPER: keeper.act(observations[KEEPER], infos[KEEPER]),
+        }
         observations, _, _, _, infos = env.step(actions)
     assert env.outcome in {"goal", "save", "wide", "short", "timeout"}
     assert KickModel.load(POLICY_DIR / "kick_model.json").kicks >= 30

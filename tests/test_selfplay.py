@@ -37,8 +37,18 @@ def test_elo_moves_ratings_by_surprise_and_keeps_their_sum():
 
 
 def selfplay(out: Path, *extra: str, wait: bool = True):
-    command = [sys.executable, "-m", "robosoccer.cli", "selfplay", "--config", str(SMALL), "--out", str(out),
-               "--no-progress", *extra]
+    command = [
+        sys.executable,
+        "-m",
+        "robosoccer.cli",
+        "selfplay",
+        "--config",
+        str(SMALL),
+        "--out",
+        str(out),
+        "--no-progress",
+        *extra,
+    ]
     if not wait:
         return subprocess.Popen(command, cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     done = subprocess.run(command, cwd=REPO, capture_output=True, text=True, timeout=600)
@@ -87,8 +97,15 @@ def test_a_small_run_grows_the_league_moves_ratings_and_logs_everything(two_work
     state = json.loads((out / "state.json").read_text())
     members = {m["id"]: m for m in state["league"]["members"]}
     # two baselines, the two starting learners, then one checkpoint per phase (keeper, striker, keeper)
-    assert set(members) == {"striker_scripted", "keeper_rules", "striker-0", "keeper-0", "keeper-1", "striker-1",
-                            "keeper-2"}
+    assert set(members) == {
+        "striker_scripted",
+        "keeper_rules",
+        "striker-0",
+        "keeper-0",
+        "keeper-1",
+        "striker-1",
+        "keeper-2",
+    }
     assert len({round(m["rating"], 6) for m in members.values()}) > 1  # the ratings moved
     assert all(m["games"] > 0 for m in members.values())
     for member in members.values():
@@ -151,7 +168,8 @@ def test_killed_and_interrupted_runs_resume_to_the_league_they_would_have_had(tm
 @pytest.mark.slow
 @SHARED_RUN
 def test_self_play_survives_a_killed_worker_with_the_league_of_an_uninterrupted_run(
-        monkeypatch, tmp_path, capfd, two_worker_run):
+    monkeypatch, tmp_path, capfd, two_worker_run
+):
     import robosoccer.train.selfplay as selfplay
     from robosoccer.config import SelfPlayConfig, load_yaml
     from robosoccer.train.backends import LocalBackend
@@ -184,8 +202,18 @@ def test_a_run_directory_of_another_config_is_refused(tmp_path):
 def test_bad_baselines_and_ray_addresses_are_one_line_errors(tmp_path, capsys):
     from robosoccer.cli import main
 
-    code = main(["selfplay", "--config", str(SMALL), "--out", str(tmp_path / "a"), "--no-progress",
-                 "--set", "baseline_keepers=[striker_scripted]"])
+    code = main(
+        [
+            "selfplay",
+            "--config",
+            str(SMALL),
+            "--out",
+            str(tmp_path / "a"),
+            "--no-progress",
+            "--set",
+            "baseline_keepers=[striker_scripted]",
+        ]
+    )
     assert code == 2 and "not a skill-mode keeper policy" in capsys.readouterr().err
     code = main(["selfplay", "--config", str(SMALL), "--out", str(tmp_path / "b"), "--set", "batch_duels=3"])
     assert code == 2 and "must divide duels_per_phase" in capsys.readouterr().err
@@ -193,11 +221,20 @@ def test_bad_baselines_and_ray_addresses_are_one_line_errors(tmp_path, capsys):
 
 @pytest.mark.slow
 def test_a_torch_keeper_learns_in_self_play_with_the_same_league_on_one_and_two_workers(tmp_path):
-    dqn = ("--set", "keeper.learner=keeper_dqn", "--set", "keeper.dqn.learn_starts=5", "--set",
-           "keeper.dqn.batch_size=8", "--set", "phases=2")
+    dqn = (
+        "--set",
+        "keeper.learner=keeper_dqn",
+        "--set",
+        "keeper.dqn.learn_starts=5",
+        "--set",
+        "keeper.dqn.batch_size=8",
+        "--set",
+        "phases=2",
+    )
     selfplay(tmp_path / "one", *dqn)
     selfplay(tmp_path / "two", "--workers", "2", *dqn)
     same_league(tmp_path / "one", tmp_path / "two")
     assert (tmp_path / "one" / "league" / "keeper-1.safetensors").exists()
-    assert (tmp_path / "one" / "league" / "keeper-1.safetensors").read_bytes() != \
-        (tmp_path / "one" / "league" / "keeper-0.safetensors").read_bytes()  # it learnt something
+    assert (tmp_path / "one" / "league" / "keeper-1.safetensors").read_bytes() != (
+        tmp_path / "one" / "league" / "keeper-0.safetensors"
+    ).read_bytes()  # it learnt something

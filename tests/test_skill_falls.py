@@ -91,4 +91,5 @@ def test_lay_down_refuses_an_unknown_posture():
     with closing(SkillBench()) as bench, pytest.raises(ValueError, match="'kneeling'"):
         lay_down(bench, "kneeling", np.random.default_rng(0))
 
+
 # The 20-trial acceptance runs of dives, stand-ups and rolls: tests/test_skill_acceptance.py.

@@ -75,4 +75,5 @@ def test_the_check_reads_the_start_frame():
     outcome = SKILLS["strafe_left"].check(trace)
     assert not outcome.success and outcome.reason == "fell"
 
+
 # The 20-trial acceptance runs of the chained cycles: tests/test_skill_acceptance.py.

@@ -51,7 +51,14 @@ def test_spaces(make_env):
 def test_mask_allows_dives_only_standing_and_getting_up_only_lying():
     standing, lying = action_mask(STANDING), action_mask(LYING_LEFT)
     assert [KEEPER_ACTIONS[i] for i in np.flatnonzero(standing)] == [
-        "stand_still", "strafe_left", "strafe_right", "forward", "backward", "dive_left", "dive_right"]
+        "stand_still",
+        "strafe_left",
+        "strafe_right",
+        "forward",
+        "backward",
+        "dive_left",
+        "dive_right",
+    ]
     assert [KEEPER_ACTIONS[i] for i in np.flatnonzero(lying)] == ["stand_still", "stand_up", "roll_left", "roll_right"]
 
 
@@ -82,8 +89,13 @@ def test_masked_action_becomes_stand_still_and_is_flagged(make_env):
 
 @pytest.mark.parametrize(
     ("action", "message"),
-    [(10, r"is 10, expected an integer in \[0, 10\)"), (-1, r"is -1, expected"), (1.0, "dtype float64"),
-     (np.array([1]), r"shape \(1,\)"), (None, "expected an integer")],
+    [
+        (10, r"is 10, expected an integer in \[0, 10\)"),
+        (-1, r"is -1, expected"),
+        (1.0, "dtype float64"),
+        (np.array([1]), r"shape \(1,\)"),
+        (None, "expected an integer"),
+    ],
 )
 def test_bad_keeper_actions(make_env, action, message):
     env = make_env(action_mode="skill")
@@ -145,8 +157,10 @@ def test_still_keeper_dives_to_the_side_the_ball_comes(make_env):
     striker.reset(np.random.default_rng(0))
     skills = []
     while env.agents:
-        actions = {"striker_0": striker.act(observations["striker_0"], infos["striker_0"]),
-                   "keeper_0": keeper.act(observations["keeper_0"], infos["keeper_0"])}
+        actions = {
+            "striker_0": striker.act(observations["striker_0"], infos["striker_0"]),
+            "keeper_0": keeper.act(observations["keeper_0"], infos["keeper_0"]),
+        }
         observations, _, _, _, infos = env.step(actions)
         skills.append(infos["keeper_0"]["skill"])
     assert "dive_left" in skills and "dive_right" not in skills

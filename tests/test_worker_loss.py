@@ -71,12 +71,14 @@ def _run_files(out: Path) -> dict[str, bytes]:
 
 
 @pytest.mark.slow
-def test_an_experiment_survives_a_killed_worker_with_the_results_of_an_uninterrupted_run(
-        monkeypatch, tmp_path, capfd):
+def test_an_experiment_survives_a_killed_worker_with_the_results_of_an_uninterrupted_run(monkeypatch, tmp_path, capfd):
     import robosoccer.train.claes2009 as claes2009
 
-    config = load_yaml(REPO / "configs" / "claes2009_small.yaml", Claes2009Config,
-                       ["algorithms=[q_learning]", "schedules=[constant]", "episodes=6"])
+    config = load_yaml(
+        REPO / "configs" / "claes2009_small.yaml",
+        Claes2009Config,
+        ["algorithms=[q_learning]", "schedules=[constant]", "episodes=6"],
+    )
     claes2009.run_experiment(config, tmp_path / "whole", workers=1, progress=False)
     mark = killing(monkeypatch, tmp_path, claes2009, "run_job")
     claes2009.run_experiment(config, tmp_path / "killed", workers=2, progress=False)
@@ -86,15 +88,23 @@ def test_an_experiment_survives_a_killed_worker_with_the_results_of_an_uninterru
     assert len(whole) == config.runs and killed == whole
 
 
-@pytest.mark.parametrize("command", [
-    ["selfplay", "--config", str(SMALL), "--no-progress"],
-    ["experiment", "rspso2020", "--config", str(REPO / "configs" / "rspso2020_small.yaml"), "--no-progress"],
-])
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["selfplay", "--config", str(SMALL), "--no-progress"],
+        ["experiment", "rspso2020", "--config", str(REPO / "configs" / "rspso2020_small.yaml"), "--no-progress"],
+    ],
+)
 def test_a_second_run_on_a_directory_in_use_is_refused_in_one_line(tmp_path, command):
     out = tmp_path / "run"
     with run_dir_lock(out):  # this process runs there
-        done = subprocess.run([sys.executable, "-m", "robosoccer.cli", *command, "--out", str(out)],
-                              capture_output=True, text=True, cwd=REPO, timeout=300)
+        done = subprocess.run(
+            [sys.executable, "-m", "robosoccer.cli", *command, "--out", str(out)],
+            capture_output=True,
+            text=True,
+            cwd=REPO,
+            timeout=300,
+        )
     assert done.returncode == 2
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and "is in use by another run" in lines[0] and f"pid {os.getpid()}" in lines[0]

@@ -13,12 +13,15 @@ from robosoccer.envs.wrappers import SingleAgentDuel
 REPO = Path(__file__).resolve().parents[1]
 
 
-@pytest.mark.parametrize(("role", "mode", "opponent", "max_cycles"), [
-    ("keeper", "skill", "striker_scripted", 600),
-    ("striker", "skill", "keeper_rules", None),  # one decision per duel: it must end inside the duel's 15 s
-    ("keeper", "joint", "scripted_kick", 120),
-    ("striker", "joint", "stand", 120),
-])
+@pytest.mark.parametrize(
+    ("role", "mode", "opponent", "max_cycles"),
+    [
+        ("keeper", "skill", "striker_scripted", 600),
+        ("striker", "skill", "keeper_rules", None),  # one decision per duel: it must end inside the duel's 15 s
+        ("keeper", "joint", "scripted_kick", 120),
+        ("striker", "joint", "stand", 120),
+    ],
+)
 def test_each_role_in_each_mode_passes_gymnasiums_check_env(role, mode, opponent, max_cycles):
     env = SingleAgentDuel(role, opponent=opponent, action_mode=mode, max_cycles=max_cycles)
     try:
@@ -87,11 +90,35 @@ def run_script(*command: str) -> str:
 
 @pytest.mark.slow
 def test_the_sb3_example_trains_the_keeper_with_ppo_in_both_modes(tmp_path):
-    out = run_script("scripts/example_sb3_ppo.py", "--mode", "skill", "--timesteps", "64", "--n-steps", "64",
-                     "--eval-duels", "2", "--out", str(tmp_path))
+    out = run_script(
+        "scripts/example_sb3_ppo.py",
+        "--mode",
+        "skill",
+        "--timesteps",
+        "64",
+        "--n-steps",
+        "64",
+        "--eval-duels",
+        "2",
+        "--out",
+        str(tmp_path),
+    )
     assert "after 64 PPO steps" in out and (tmp_path / "ppo_keeper_skill.zip").exists()
-    out = run_script("scripts/example_sb3_ppo.py", "--mode", "joint", "--timesteps", "128", "--n-steps", "64",
-                     "--eval-duels", "1", "--max-cycles", "60", "--out", str(tmp_path))
+    out = run_script(
+        "scripts/example_sb3_ppo.py",
+        "--mode",
+        "joint",
+        "--timesteps",
+        "128",
+        "--n-steps",
+        "64",
+        "--eval-duels",
+        "1",
+        "--max-cycles",
+        "60",
+        "--out",
+        str(tmp_path),
+    )
     assert "after 128 PPO steps" in out and (tmp_path / "ppo_keeper_joint.zip").exists()
 
 

@@ -68,8 +68,10 @@ def skill_duel_hash(max_cycles: int = 300) -> str:
                 striker.reset(rng)
                 keeper.reset(rng)
                 while env.agents:
-                    actions = {"striker_0": striker.act(observations["striker_0"], infos["striker_0"]),
-                               "keeper_0": keeper.act(observations["keeper_0"], infos["keeper_0"])}
+                    actions = {
+                        "striker_0": striker.act(observations["striker_0"], infos["striker_0"]),
+                        "keeper_0": keeper.act(observations["keeper_0"], infos["keeper_0"]),
+                    }
                     observations, rewards, terminations, truncations, infos = env.step(actions)
                     for observation in observations.values():
                         digest.update(observation.tobytes())

@@ -40,9 +40,22 @@ N_KEEPER_ACTIONS = 10
 STAND_STILL = 0
 FEATURES = (
     *(f"posture_{i}" for i in range(N_POSTURES)),
-    "ball_depth_m", "ball_y_m", "ball_dx_m", "ball_dy_m", "velocity_x_mps", "velocity_y_mps", "speed_mps",
-    "approaching", "impact_offset_m", "has_impact", "time_to_keeper_s", "seen", "age_s", "keeper_y_m",
-    "tracked", "elapsed_s",
+    "ball_depth_m",
+    "ball_y_m",
+    "ball_dx_m",
+    "ball_dy_m",
+    "velocity_x_mps",
+    "velocity_y_mps",
+    "speed_mps",
+    "approaching",
+    "impact_offset_m",
+    "has_impact",
+    "time_to_keeper_s",
+    "seen",
+    "age_s",
+    "keeper_y_m",
+    "tracked",
+    "elapsed_s",
 )
 MAX_TIME_S = 3.0
 
@@ -62,10 +75,22 @@ def keeper_features(info: dict[str, Any]) -> np.ndarray:
     if ball["approaching"] and vx < -1e-3:
         time_to_keeper = float(np.clip((x - kx) / -vx, 0.0, MAX_TIME_S))
     values = (
-        ball["distance_to_line_m"] / 2.0, y, (x - kx) / 2.0, y - ky, vx / 2.0, vy / 2.0, ball["speed_mps"] / 2.0,
-        float(ball["approaching"]), 0.0 if impact is None else float(np.clip(impact, -2.0, 2.0)),
-        float(impact is not None), time_to_keeper / MAX_TIME_S, float(ball["seen"]), age, ky,
-        float(ball.get("tracked", False)), min(float(info.get("time_s", 0.0)), 2 * MAX_TIME_S) / MAX_TIME_S,
+        ball["distance_to_line_m"] / 2.0,
+        y,
+        (x - kx) / 2.0,
+        y - ky,
+        vx / 2.0,
+        vy / 2.0,
+        ball["speed_mps"] / 2.0,
+        float(ball["approaching"]),
+        0.0 if impact is None else float(np.clip(impact, -2.0, 2.0)),
+        float(impact is not None),
+        time_to_keeper / MAX_TIME_S,
+        float(ball["seen"]),
+        age,
+        ky,
+        float(ball.get("tracked", False)),
+        min(float(info.get("time_s", 0.0)), 2 * MAX_TIME_S) / MAX_TIME_S,
     )
     return np.concatenate([posture, np.asarray(values, dtype=np.float32)])
 
@@ -102,8 +127,14 @@ class ReplayBuffer:
 
     def sample(self, rng: np.random.Generator, batch: int) -> tuple[np.ndarray, ...]:
         index = rng.integers(0, self.size, size=batch)
-        return (self.features[index], self.actions[index], self.rewards[index], self.next_features[index],
-                self.next_masks[index], self.discounts[index])
+        return (
+            self.features[index],
+            self.actions[index],
+            self.rewards[index],
+            self.next_features[index],
+            self.next_masks[index],
+            self.discounts[index],
+        )
 
     ARRAYS = ("features", "actions", "rewards", "next_features", "next_masks", "discounts")
 
@@ -145,8 +176,11 @@ class DQNKeeper:
         ``robosoccer.exact``'s products, not torch's CPU kernels (which MKL and ATen pick by the CPU's
         features): a decision is the same on every machine. Training's updates still run in torch."""
         with torch.no_grad():  # the weights as they are now (a learner's change after every update)
-            layers = [(m.weight.double().numpy(), m.bias.double().numpy())
-                      for m in self.network if isinstance(m, torch.nn.Linear)]
+            layers = [
+                (m.weight.double().numpy(), m.bias.double().numpy())
+                for m in self.network
+                if isinstance(m, torch.nn.Linear)
+            ]
         x = np.asarray(features, dtype=np.float64)
         for i, (weight, bias) in enumerate(layers):
             x = exact.matvec(weight, x) + bias
@@ -183,8 +217,14 @@ class DQNKeeper:
             s, n, last = self.settings, self.settings.n_step, len(self._episode) - 1
             for t, (features, action, _) in enumerate(self._episode):
                 if last - t < n:  # the end is within n decisions: the discounted outcome, no bootstrap
-                    self.buffer.add(features, action, reward * s.reward_scale * s.gamma ** (last - t),
-                                    features, np.ones(N_KEEPER_ACTIONS, bool), 0.0)
+                    self.buffer.add(
+                        features,
+                        action,
+                        reward * s.reward_scale * s.gamma ** (last - t),
+                        features,
+                        np.ones(N_KEEPER_ACTIONS, bool),
+                        0.0,
+                    )
                 else:
                     later, _, later_mask = self._episode[t + n]
                     self.buffer.add(features, action, 0.0, later, later_mask, s.gamma**n)
@@ -249,21 +289,23 @@ class DQNKeeper:
 
     def load_training_state(self, path: str | Path) -> None:
         tensors = _load_tensors(Path(path))
-        self.target.load_state_dict({k[len("target."):]: v for k, v in tensors.items() if k.startswith("target.")})
+        self.target.load_state_dict({k[len("target.") :]: v for k, v in tensors.items() if k.startswith("target.")})
         for name in ReplayBuffer.ARRAYS:
             getattr(self.buffer, name)[...] = tensors[f"buffer.{name}"].numpy()
         optimiser_state = self.optimiser.state_dict()
         params = optimiser_state["param_groups"][0]["params"]
         optimiser_state["state"] = {
             i: {key: tensors[f"adam.{i}.{key}"] for key in ("step", "exp_avg", "exp_avg_sq")}
-            for i in params if f"adam.{i}.step" in tensors
+            for i in params
+            if f"adam.{i}.step" in tensors
         }
         self.optimiser.load_state_dict(optimiser_state)
         self.buffer.size, self.buffer.cursor, self.updates, self.episodes = (int(v) for v in tensors["counters"])
         words = [int(v) for v in tensors["learn_rng"]]
         state = self.learn_rng.bit_generator.state
-        state["state"] = {key: sum(words[4 * j + k] << (32 * k) for k in range(4))
-                          for j, key in enumerate(("state", "inc"))}
+        state["state"] = {
+            key: sum(words[4 * j + k] << (32 * k) for k in range(4)) for j, key in enumerate(("state", "inc"))
+        }
         self.learn_rng.bit_generator.state = state
 
     @classmethod

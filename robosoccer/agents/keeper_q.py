@@ -35,7 +35,10 @@ STAND_STILL = 0
 def fossel_state(discretiser: FosselDiscretiser, info: dict[str, Any]) -> tuple[int, int, int, int]:
     ball = info["ball"]
     return discretiser.state(
-        info["posture"], ball["distance_to_line_m"], ball["position_xy"][1], ball["speed_mps"],
+        info["posture"],
+        ball["distance_to_line_m"],
+        ball["position_xy"][1],
+        ball["speed_mps"],
         ball["impact_offset_m"] if ball["approaching"] else None,
     )
 
@@ -44,8 +47,9 @@ class QKeeper:
     name = "keeper_q"
     action_mode = "skill"
 
-    def __init__(self, settings: QLearnerConfig | None = None, table: QTable | None = None,
-                 learning: bool = False) -> None:
+    def __init__(
+        self, settings: QLearnerConfig | None = None, table: QTable | None = None, learning: bool = False
+    ) -> None:
         self.settings = settings or QLearnerConfig()
         s = self.settings
         self.table = table or QTable(N_KEEPER_ACTIONS, s.alpha, s.gamma, s.alpha_schedule)
@@ -77,8 +81,11 @@ class QKeeper:
             return STAND_STILL  # ignored by the env while a motion runs
         state = fossel_state(self.discretiser, info)
         mask = np.asarray(info["action_mask"])
-        if (self.settings.hold_until_state_changes and self._previous is not None
-                and self._previous == (state, STAND_STILL)):
+        if (
+            self.settings.hold_until_state_changes
+            and self._previous is not None
+            and self._previous == (state, STAND_STILL)
+        ):
             return STAND_STILL  # the same MDP step goes on
         if self.learning and self._previous is not None:
             self._update(*self._previous, 0.0, state, mask)
@@ -108,8 +115,9 @@ class QKeeper:
     def apply_recorded(self, updates: list) -> None:
         """Apply updates a frozen copy recorded, in the order given."""
         for state, action, reward, next_state, next_mask in updates:
-            self.table.q_learning_update(tuple(state), int(action), float(reward),
-                                         None if next_state is None else tuple(next_state), next_mask)
+            self.table.q_learning_update(
+                tuple(state), int(action), float(reward), None if next_state is None else tuple(next_state), next_mask
+            )
 
     def cumulated_q(self) -> float:
         """The sum of every value in the table (Fossel's Figure 8)."""

@@ -47,17 +47,28 @@ class KickEpisode:
     epsilon: float
 
     def row(self) -> dict[str, Any]:
-        return {"episode": self.episode, "reward": round(self.reward, 4), "steps": self.steps, "outcome": self.outcome,
-                "ball_top_speed_mps": round(self.ball_top_speed_mps, 4),
-                "ball_distance_m": round(self.ball_distance_m, 4), "straightness": round(self.straightness, 4),
-                **{f"reward_{k}": round(v, 4) for k, v in self.terms.items()}, "epsilon": round(self.epsilon, 6)}
+        return {
+            "episode": self.episode,
+            "reward": round(self.reward, 4),
+            "steps": self.steps,
+            "outcome": self.outcome,
+            "ball_top_speed_mps": round(self.ball_top_speed_mps, 4),
+            "ball_distance_m": round(self.ball_distance_m, 4),
+            "straightness": round(self.straightness, 4),
+            **{f"reward_{k}": round(v, 4) for k, v in self.terms.items()},
+            "epsilon": round(self.epsilon, 6),
+        }
 
 
 class KickLearner:
     name = "kick_q"
 
-    def __init__(self, settings: KickLearnerConfig | None = None, table: QTable | None = None,
-                 env_settings: KickEnvConfig | None = None) -> None:
+    def __init__(
+        self,
+        settings: KickLearnerConfig | None = None,
+        table: QTable | None = None,
+        env_settings: KickEnvConfig | None = None,
+    ) -> None:
         self.settings = settings or KickLearnerConfig()
         s = self.settings
         self.table = table or QTable(N_KICK_ACTIONS, s.alpha, s.gamma, s.alpha_schedule)
@@ -83,8 +94,9 @@ class KickLearner:
         """The best supported move (ties at random); reading the table does not grow it."""
         return selection.greedy(self.table.peek(state), rng, mask)
 
-    def run_episode(self, env, rng: np.random.Generator, episode: int, learn: bool = True,
-                    seed: int | None = None) -> KickEpisode:
+    def run_episode(
+        self, env, rng: np.random.Generator, episode: int, learn: bool = True, seed: int | None = None
+    ) -> KickEpisode:
         """Play one episode of ``env`` (a KickEnv), learning from it unless ``learn`` is False."""
         observation, info = env.reset(seed=seed)
         state, mask = tuple(int(v) for v in observation), np.asarray(info["action_mask"])
@@ -112,14 +124,29 @@ class KickLearner:
                 if learn:
                     self.table.sarsa_update(state, action, reward, next_state, next_action)
             state, action = next_state, next_action
-        return KickEpisode(episode, total, steps, info["outcome"], float(info["ball_top_speed_mps"]),
-                           float(info["ball_distance_m"]), float(info["straightness"]), terms,
-                           self.epsilon(episode) if learn else 0.0)
+        return KickEpisode(
+            episode,
+            total,
+            steps,
+            info["outcome"],
+            float(info["ball_top_speed_mps"]),
+            float(info["ball_distance_m"]),
+            float(info["straightness"]),
+            terms,
+            self.epsilon(episode) if learn else 0.0,
+        )
 
     # --- files ---------------------------------------------------------------------------------------
     def save(self, path: str | Path, **card: Any) -> None:
-        save_table(self.table, path, self.name, self.settings, env=self.env_settings.model_dump(mode="json"),
-                   states=len(self.table), **card)
+        save_table(
+            self.table,
+            path,
+            self.name,
+            self.settings,
+            env=self.env_settings.model_dump(mode="json"),
+            states=len(self.table),
+            **card,
+        )
 
     @classmethod
     def load(cls, path: str | Path) -> KickLearner:

@@ -68,19 +68,32 @@ def _striker_q(env: PenaltyEnv, agent: str) -> Policy:
 
 POLICIES: dict[str, PolicyEntry] = {
     "striker_scripted": PolicyEntry(_skill_striker, "skill", (STRIKER,), "aims at a random spot, full-power kick"),
-    "rspso_striker": PolicyEntry(_rspso_striker, "skill", (STRIKER,),
-                                 "aims with RSPSO at the point the keeper reaches last (policies/kick_model.json)"),
-    "striker_q": PolicyEntry(_striker_q, "skill", (STRIKER,),
-                             "the self-play striker: a learned menu of aims and powers, policies/striker_q.npz"),
+    "rspso_striker": PolicyEntry(
+        _rspso_striker,
+        "skill",
+        (STRIKER,),
+        "aims with RSPSO at the point the keeper reaches last (policies/kick_model.json)",
+    ),
+    "striker_q": PolicyEntry(
+        _striker_q,
+        "skill",
+        (STRIKER,),
+        "the self-play striker: a learned menu of aims and powers, policies/striker_q.npz",
+    ),
     "keeper_still": PolicyEntry(_skill_keeper, "skill", (KEEPER,), "waits, dives to the ball's side, gets up"),
     "keeper_rules": PolicyEntry(_keeper_rules, "skill", (KEEPER,), "Fossel 2010's hard-coded five-step keeper"),
     "keeper_q": PolicyEntry(_keeper_q, "skill", (KEEPER,), "Fossel 2010's Q-learning keeper, policies/keeper_q.npz"),
     "keeper_dqn": PolicyEntry(_keeper_dqn, "skill", (KEEPER,), "a DQN keeper, policies/keeper_dqn.safetensors"),
-    "scripted_kick": PolicyEntry(lambda env, agent: ScriptedStriker(env.control_dt_s), "joint", (STRIKER,),
-                                 "the kick_left motion as joint targets: a straight left-foot kick"),
+    "scripted_kick": PolicyEntry(
+        lambda env, agent: ScriptedStriker(env.control_dt_s),
+        "joint",
+        (STRIKER,),
+        "the kick_left motion as joint targets: a straight left-foot kick",
+    ),
     "stand": PolicyEntry(lambda env, agent: StandingPolicy(), "joint", (STRIKER, KEEPER), "holds the ready pose"),
-    "random": PolicyEntry(lambda env, agent: RandomPolicy(env.action_space(agent)), None, (STRIKER, KEEPER),
-                          "uniform random actions"),
+    "random": PolicyEntry(
+        lambda env, agent: RandomPolicy(env.action_space(agent)), None, (STRIKER, KEEPER), "uniform random actions"
+    ),
 }
 ROLE_DEFAULTS = {STRIKER: "rspso_striker", KEEPER: "keeper_q"}  # the shipped trained ones
 
@@ -123,6 +136,7 @@ def action_mode_for(striker: str | Policy, keeper: str | Policy, default: str = 
 def make_policy(name: str, env: PenaltyEnv, agent: str) -> Policy:
     entry = _entry(name, agent)
     if entry.action_mode is not None and entry.action_mode != env.action_mode:
-        raise UnknownPolicyError(f"policy {name!r} needs action_mode={entry.action_mode!r}, the env has "
-                                 f"{env.action_mode!r}")
+        raise UnknownPolicyError(
+            f"policy {name!r} needs action_mode={entry.action_mode!r}, the env has {env.action_mode!r}"
+        )
     return entry.make(env, agent)

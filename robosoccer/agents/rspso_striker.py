@@ -66,8 +66,15 @@ class RSPSOStriker:
     name = "rspso_striker"
     action_mode = "skill"
 
-    def __init__(self, model: KickModel, settings: RSPSOSettings | None = None, budget: int = 300,
-                 min_power: float = 0.4, reach: KeeperReach | None = None, use_keeper: bool = True) -> None:
+    def __init__(
+        self,
+        model: KickModel,
+        settings: RSPSOSettings | None = None,
+        budget: int = 300,
+        min_power: float = 0.4,
+        reach: KeeperReach | None = None,
+        use_keeper: bool = True,
+    ) -> None:
         if not 0.0 <= min_power <= 1.0:
             raise ValueError(f"min_power must lie in [0, 1], got {min_power}")
         self.model = model
@@ -87,14 +94,16 @@ class RSPSOStriker:
 
     def target(self, ball_xy: np.ndarray, keeper_y: float | None, power: float) -> Target:
         """T for a shot at ``power``, among the goal-line points the striker can face from the ball."""
+
         def faceable(ys: np.ndarray) -> np.ndarray:
             key = (np.asarray(ball_xy, dtype=np.float64).tobytes(), np.asarray(ys, dtype=np.float64).tobytes())
             if key not in self._faceable:
                 self._faceable[key] = approach_torso_x(ball_xy, ys) >= GOAL_LINE_X_M + STRIKER_CLEARANCE_M
             return self._faceable[key]
 
-        return best_target(ball_xy, keeper_y, self.model.speed(power), self.model.spread_deg, self.reach,
-                           allowed=faceable)
+        return best_target(
+            ball_xy, keeper_y, self.model.speed(power), self.model.spread_deg, self.reach, allowed=faceable
+        )
 
     def fitness(self, setup: np.ndarray, ball_xy: np.ndarray, keeper_y: float | None) -> float:
         aim, power = float(setup[0]), float(setup[1])
@@ -118,8 +127,13 @@ class RSPSOStriker:
         """RSPSO over (aim, power) for a ball and a keeper in the duel's field frame."""
         optimiser = RSPSO(self.settings)
         self._faceable.clear()
-        return optimiser.minimise(lambda z: self.fitness(z, ball_xy, keeper_y), np.array([-1.0, self.min_power]),
-                                  np.array([1.0, 1.0]), self.budget, self.rng)
+        return optimiser.minimise(
+            lambda z: self.fitness(z, ball_xy, keeper_y),
+            np.array([-1.0, self.min_power]),
+            np.array([1.0, 1.0]),
+            self.budget,
+            self.rng,
+        )
 
     def plan_for(self, ball_xy: np.ndarray, keeper_y: float | None) -> tuple[float, float]:
         """The (aim, power) RSPSO picks for this ball and keeper."""
@@ -132,9 +146,16 @@ class RSPSOStriker:
         result = self.search(ball_xy, keeper)
         aim, power = (float(v) for v in result.best_x)
         target = self.target(ball_xy, keeper, power)
-        return {"aim": aim, "power": power, "target_y_m": target.y_m, "slack_s": target.slack_s,
-                "fitness": result.best_f, "evaluations": result.evaluations, "keeper_y_m": keeper_y,
-                "ball_xy_m": [float(v) for v in ball_xy]}
+        return {
+            "aim": aim,
+            "power": power,
+            "target_y_m": target.y_m,
+            "slack_s": target.slack_s,
+            "fitness": result.best_f,
+            "evaluations": result.evaluations,
+            "keeper_y_m": keeper_y,
+            "ball_xy_m": [float(v) for v in ball_xy],
+        }
 
     def explain(self) -> dict[str, Any]:
         """For a replay: the set-up RSPSO chose, its target T and fitness."""

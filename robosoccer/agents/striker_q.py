@@ -32,15 +32,17 @@ class QStriker:
     name = "striker_q"
     action_mode = "skill"
 
-    def __init__(self, settings: StrikerQConfig | None = None, table: QTable | None = None,
-                 learning: bool = False) -> None:
+    def __init__(
+        self, settings: StrikerQConfig | None = None, table: QTable | None = None, learning: bool = False
+    ) -> None:
         self.settings = settings or StrikerQConfig()
         s = self.settings
         self.menu = [(float(aim), float(power)) for aim in s.aims for power in s.powers]
         self.table = table or QTable(len(self.menu), s.alpha, 0.0)
         if self.table.n_actions != len(self.menu):
-            raise PolicyFileError(f"a striker_q table for this menu needs {len(self.menu)} actions, "
-                                  f"this one has {self.table.n_actions}")
+            raise PolicyFileError(
+                f"a striker_q table for this menu needs {len(self.menu)} actions, this one has {self.table.n_actions}"
+            )
         self.learning = learning
         self.recorded: list[tuple[tuple[int, ...], int, float]] | None = None
         self.rng = np.random.default_rng(0)
@@ -57,9 +59,11 @@ class QStriker:
         ball_xy, keeper_y = goal_frame(observation)
         s = self.settings
         # The keeper's offset from where a shot down the middle would cross the line, seen from the ball.
-        return (int(np.searchsorted(s.distance_edges_m, ball_xy[0] - GOAL_LINE_X_M)),
-                int(np.searchsorted(s.ball_y_edges_m, ball_xy[1])),
-                int(np.searchsorted(s.keeper_edges_m, keeper_y)))
+        return (
+            int(np.searchsorted(s.distance_edges_m, ball_xy[0] - GOAL_LINE_X_M)),
+            int(np.searchsorted(s.ball_y_edges_m, ball_xy[1])),
+            int(np.searchsorted(s.keeper_edges_m, keeper_y)),
+        )
 
     def reset(self, rng: np.random.Generator) -> None:
         self.rng = rng
@@ -80,8 +84,12 @@ class QStriker:
             action = self._select(values)
             self._choice = (state, action)
             aim, power = self.menu[action]
-            self._last = {"state": list(state), "aim": aim, "power": power,
-                          "q_values": [round(float(v), 4) for v in values]}
+            self._last = {
+                "state": list(state),
+                "aim": aim,
+                "power": power,
+                "q_values": [round(float(v), 4) for v in values],
+            }
         aim, power = self.menu[self._choice[1]]
         return np.array([aim, HEIGHT, power], dtype=np.float32)
 

@@ -211,4 +211,3 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
 
     def close(self) -> None:
         self.scene.close()
-

@@ -34,8 +34,12 @@ def balance_motion(keyframes: int) -> Motion:
     kick = load_motion("kick_left")
     if not 1 <= keyframes < len(kick.keyframes):
         raise ValueError(f"balance_keyframes must lie in [1, {len(kick.keyframes) - 1}], got {keyframes}")
-    return Motion("kick_left_balance", kick.keyframes[:keyframes], kick.interpolation,
-                  f"the first {keyframes} keyframes of kick_left")
+    return Motion(
+        "kick_left_balance",
+        kick.keyframes[:keyframes],
+        kick.interpolation,
+        f"the first {keyframes} keyframes of kick_left",
+    )
 
 
 def ball_spot_xy(spot: str) -> tuple[float, float]:

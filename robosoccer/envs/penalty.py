@@ -66,8 +66,12 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
     """Pickling an env gives a fresh one of the same config (its own world, no duel in play, no
     observers; see ``OwnsPhysicsWorld``); copying one is refused."""
 
-    metadata = {"render_modes": ["rgb_array", "human"], "name": "penalty_v0", "render_fps": 60,
-                "is_parallelizable": True}
+    metadata = {
+        "render_modes": ["rgb_array", "human"],
+        "name": "penalty_v0",
+        "render_fps": 60,
+        "is_parallelizable": True,
+    }
 
     def __init__(
         self,
@@ -77,9 +81,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         action_mode: str | None = None,
     ) -> None:
         if render_mode not in (None, *self.metadata["render_modes"]):
-            raise ValueError(
-                f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}"
-            )
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         if not isinstance(config, PenaltyEnvConfig):
             config = validate(PenaltyEnvConfig, config, "penalty env config")
         if action_mode is not None:
@@ -105,8 +107,11 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
                 KEEPER: skill_mode.keeper_action_space(),
             }
         # the Box actions' bounds as float64, the dtype actions are clipped in (no mixed-dtype ufunc calls)
-        self._box_bounds = {agent: (space.low.astype(np.float64), space.high.astype(np.float64))
-                            for agent, space in self._action_spaces.items() if isinstance(space, spaces.Box)}
+        self._box_bounds = {
+            agent: (space.low.astype(np.float64), space.high.astype(np.float64))
+            for agent, space in self._action_spaces.items()
+            if isinstance(space, spaces.Box)
+        }
         self.state_space = penalty_obs.state_space()
         self._build_world()
         self.sample_every = config.control_hz // config.perception.sample_hz
@@ -263,8 +268,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
                 break
         if outcome is None and referee.wants_early_check:
             spin = scene.client.getBaseVelocity(ball.body_id)[1]
-            outcome = referee.check_early(scene.time_s, position, velocity, spin, ball.touched_by(KEEPER),
-                                          scene.robot_points_xy)
+            outcome = referee.check_early(
+                scene.time_s, position, velocity, spin, ball.touched_by(KEEPER), scene.robot_points_xy
+            )
         return outcome, (position, velocity)
 
     def _check_agents(self, actions: dict[str, Any]) -> None:

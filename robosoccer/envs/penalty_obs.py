@@ -50,22 +50,41 @@ def _field(name: str, size: int, low: float | np.ndarray, high: float | np.ndarr
 
 
 OBSERVATION_FIELDS: tuple[ObsField, ...] = (
-    _field("joint_position", N_JOINTS, _JOINT_LOW - JOINT_SLACK_RAD, _JOINT_HIGH + JOINT_SLACK_RAD,
-           "own joint angles (rad), ACTUATED_JOINTS order"),
+    _field(
+        "joint_position",
+        N_JOINTS,
+        _JOINT_LOW - JOINT_SLACK_RAD,
+        _JOINT_HIGH + JOINT_SLACK_RAD,
+        "own joint angles (rad), ACTUATED_JOINTS order",
+    ),
     _field("joint_velocity", N_JOINTS, -MAX_JOINT_SPEED_RADPS, MAX_JOINT_SPEED_RADPS, "own joint speeds (rad/s)"),
     _field("torso_height", 1, -1.0, 3.0, "torso origin above the ground (m)"),
     _field("torso_rpy", 3, -math.pi, math.pi, "torso roll, pitch, yaw in the field frame (rad)"),
     _field("gyro", 3, -MAX_ANGULAR_SPEED_RADPS, MAX_ANGULAR_SPEED_RADPS, "torso angular velocity, torso frame (rad/s)"),
-    _field("accelerometer", 3, -MAX_ACCELERATION_MPS2, MAX_ACCELERATION_MPS2,
-           "torso proper acceleration incl. gravity, torso frame (m/s^2)"),
+    _field(
+        "accelerometer",
+        3,
+        -MAX_ACCELERATION_MPS2,
+        MAX_ACCELERATION_MPS2,
+        "torso proper acceleration incl. gravity, torso frame (m/s^2)",
+    ),
     _field("foot_contact", 2, 0.0, 1.0, "left, right sole touching the ground (0/1)"),
     _field("ball_position", 3, -MAX_DISTANCE_M, MAX_DISTANCE_M, "ball centre, heading frame (m)"),
     _field("ball_velocity", 3, -MAX_SPEED_MPS, MAX_SPEED_MPS, "ball velocity, heading frame (m/s)"),
-    _field("goal_posts", 4, -MAX_DISTANCE_M, MAX_DISTANCE_M,
-           "the goal posts at +y then at -y of the duel's goal, x y each, heading frame (m)"),
-    _field("opponent_pose", 3, np.array([-MAX_DISTANCE_M, -MAX_DISTANCE_M, -math.pi]),
-           np.array([MAX_DISTANCE_M, MAX_DISTANCE_M, math.pi]),
-           "opponent torso x, y (heading frame, m) and its heading relative to ours (rad)"),
+    _field(
+        "goal_posts",
+        4,
+        -MAX_DISTANCE_M,
+        MAX_DISTANCE_M,
+        "the goal posts at +y then at -y of the duel's goal, x y each, heading frame (m)",
+    ),
+    _field(
+        "opponent_pose",
+        3,
+        np.array([-MAX_DISTANCE_M, -MAX_DISTANCE_M, -math.pi]),
+        np.array([MAX_DISTANCE_M, MAX_DISTANCE_M, math.pi]),
+        "opponent torso x, y (heading frame, m) and its heading relative to ours (rad)",
+    ),
     _field("time_left", 1, 0.0, 1.0, "fraction of the duel's time limit still to play"),
 )
 
@@ -149,8 +168,12 @@ def sense(scene: PenaltyScene, ball: BallReading | None = None) -> Sensed:
     position, velocity = ball or (scene.ball.position_tuple(), scene.ball.velocity_tuple())
     # one contact query for both robots' feet: every (body, link) that touches the ground
     touching = {(c[2], c[4]) for c in scene.client.getContactPoints(bodyA=scene.field.ground_id)}
-    return Sensed(position, velocity, {name: robot.torso_state() for name, robot in scene.robots.items()},
-                  {name: robot.feet_among(touching) for name, robot in scene.robots.items()})
+    return Sensed(
+        position,
+        velocity,
+        {name: robot.torso_state() for name, robot in scene.robots.items()},
+        {name: robot.feet_among(touching) for name, robot in scene.robots.items()},
+    )
 
 
 def observe(
@@ -177,14 +200,20 @@ def observe(
         *joint_velocity,
         tz,
         *rpy,
-        r00 * w0 + r10 * w1 + r20 * w2, r01 * w0 + r11 * w1 + r21 * w2, r02 * w0 + r12 * w1 + r22 * w2,
+        r00 * w0 + r10 * w1 + r20 * w2,
+        r01 * w0 + r11 * w1 + r21 * w2,
+        r02 * w0 + r12 * w1 + r22 * w2,
         *np.asarray(accelerometer).tolist(),
-        float(left), float(right),
-        *_heading_xy(bx - tx, by - ty, c, s), bz,
-        *_heading_xy(vx, vy, c, s), vz,
+        float(left),
+        float(right),
+        *_heading_xy(bx - tx, by - ty, c, s),
+        bz,
+        *_heading_xy(vx, vy, c, s),
+        vz,
         *_heading_xy(_POST_X - tx, _POST_Y - ty, c, s),
         *_heading_xy(_POST_X - tx, -_POST_Y - ty, c, s),
-        *_heading_xy(ox - tx, oy - ty, c, s), _wrap(opp_yaw - yaw),
+        *_heading_xy(ox - tx, oy - ty, c, s),
+        _wrap(opp_yaw - yaw),
         time_left,
     ]
     # One conversion of the float64 values to float32 (the same rounding as converting part by part).

@@ -18,8 +18,9 @@ CAMERA_FOV_DEG = 60.0
 
 def render_rgb(scene: PenaltyScene, width_px: int, height_px: int) -> np.ndarray:
     """An HxWx3 uint8 frame of the penalty area."""
-    return render_view(scene.client, CAMERA_TARGET, CAMERA_DISTANCE_M, CAMERA_YAW_DEG, CAMERA_PITCH_DEG,
-                       width_px, height_px)
+    return render_view(
+        scene.client, CAMERA_TARGET, CAMERA_DISTANCE_M, CAMERA_YAW_DEG, CAMERA_PITCH_DEG, width_px, height_px
+    )
 
 
 def render_view(
@@ -38,7 +39,13 @@ def render_view(
         fov=CAMERA_FOV_DEG, aspect=width_px / height_px, nearVal=0.05, farVal=30.0
     )
     _, _, rgba, _, _ = client.getCameraImage(
-        width_px, height_px, view, projection, renderer=p.ER_TINY_RENDERER, shadow=1,
-        lightDirection=(1.0, 1.0, 2.0), flags=p.ER_NO_SEGMENTATION_MASK,  # the mask is not used
+        width_px,
+        height_px,
+        view,
+        projection,
+        renderer=p.ER_TINY_RENDERER,
+        shadow=1,
+        lightDirection=(1.0, 1.0, 2.0),
+        flags=p.ER_NO_SEGMENTATION_MASK,  # the mask is not used
     )
     return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()

@@ -134,7 +134,6 @@ class KeeperSkills:
             self.targets = self.player.step(self.dt)
         return self.targets
 
-
     def info(self, state: TorsoState | None = None) -> dict[str, Any]:
         """``state``: the keeper's ``torso_state()`` of this instant, when the caller has read it."""
         current = posture(self.robot, state)  # read once: mask and posture come from the same reading

@@ -47,13 +47,12 @@ def _draw(rng: np.random.Generator, r: Range) -> float:
 
 def _keeper_start(rng: np.random.Generator, config: PenaltyEnvConfig, goal_line_x_m: float) -> StartPose:
     s = config.start
-    return StartPose(goal_line_x_m + _draw(rng, s.keeper_forward_m), _draw(rng, s.keeper_y_m),
-                     _draw(rng, s.keeper_yaw_rad))
+    return StartPose(
+        goal_line_x_m + _draw(rng, s.keeper_forward_m), _draw(rng, s.keeper_y_m), _draw(rng, s.keeper_yaw_rad)
+    )
 
 
-def draw_start(
-    rng: np.random.Generator, config: PenaltyEnvConfig, goal_line_x_m: float, options: dict | None
-) -> Start:
+def draw_start(rng: np.random.Generator, config: PenaltyEnvConfig, goal_line_x_m: float, options: dict | None) -> Start:
     """The duel's start, drawn from ``rng`` in a fixed order (so a seed names one start)."""
     options = options or {}
     # Other keys are ignored: the API checkers pass options of their own.
@@ -98,8 +97,9 @@ def _keeper_forward_limit(value) -> float:
     except (TypeError, ValueError):
         raise ValueError(f"options['keeper_forward_max_m'] must be a number of metres, got {value!r}") from None
     if not -GOAL_DEPTH_M < limit < FIELD_LENGTH_M / 2:  # inside the goal at most as deep as its net
-        raise ValueError(f"options['keeper_forward_max_m'] must lie in (-{GOAL_DEPTH_M}, {FIELD_LENGTH_M / 2}), "
-                         f"got {value!r}")
+        raise ValueError(
+            f"options['keeper_forward_max_m'] must lie in (-{GOAL_DEPTH_M}, {FIELD_LENGTH_M / 2}), got {value!r}"
+        )
     return limit
 
 
@@ -110,8 +110,10 @@ def _ball_on_the_pitch(value) -> tuple[float, float]:
         raise ValueError(f"options['ball_xy'] must be two numbers (x, y) in metres, got {value!r}") from None
     inside = abs(x) < FIELD_LENGTH_M / 2 and abs(y) < FIELD_WIDTH_M / 2
     if not (np.isfinite(x) and np.isfinite(y) and inside):
-        raise ValueError(f"options['ball_xy'] must lie on the pitch (|x| < {FIELD_LENGTH_M / 2}, "
-                         f"|y| < {FIELD_WIDTH_M / 2}), got {value!r}")
+        raise ValueError(
+            f"options['ball_xy'] must lie on the pitch (|x| < {FIELD_LENGTH_M / 2}, "
+            f"|y| < {FIELD_WIDTH_M / 2}), got {value!r}"
+        )
     return x, y
 
 

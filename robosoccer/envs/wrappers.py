@@ -40,9 +40,16 @@ ROLE_AGENTS = {"striker": STRIKER, "keeper": KEEPER, STRIKER: STRIKER, KEEPER: K
 class SingleAgentDuel(gymnasium.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 60}
 
-    def __init__(self, role: str, opponent: Any = None, config: PenaltyEnvConfig | None = None,
-                 action_mode: str | None = None, max_cycles: int | None = None, decisions_only: bool | None = None,
-                 render_mode: str | None = None) -> None:
+    def __init__(
+        self,
+        role: str,
+        opponent: Any = None,
+        config: PenaltyEnvConfig | None = None,
+        action_mode: str | None = None,
+        max_cycles: int | None = None,
+        decisions_only: bool | None = None,
+        render_mode: str | None = None,
+    ) -> None:
         from robosoccer.agents.registry import ROLE_DEFAULTS, make_policy
 
         if role not in ROLE_AGENTS:
@@ -60,9 +67,14 @@ class SingleAgentDuel(gymnasium.Env):
         self._placeholder = self._idle_action()
         self._observations: dict[str, np.ndarray] = {}
         self._infos: dict[str, dict[str, Any]] = {}
-        self._init_kwargs = {"role": role, "opponent": opponent,
-                             "config": self.duel.config, "max_cycles": max_cycles, "decisions_only": decisions_only,
-                             "render_mode": render_mode}
+        self._init_kwargs = {
+            "role": role,
+            "opponent": opponent,
+            "config": self.duel.config,
+            "max_cycles": max_cycles,
+            "decisions_only": decisions_only,
+            "render_mode": render_mode,
+        }
 
     def __reduce__(self):
         return rebuild, (type(self), self._init_kwargs)
@@ -75,8 +87,9 @@ class SingleAgentDuel(gymnasium.Env):
     def _idle_action(self):
         if isinstance(self.action_space, gymnasium.spaces.Discrete):
             return int(self.action_space.start)  # stand_still: ignored while a motion runs anyway
-        return np.clip(np.zeros(self.action_space.shape, self.action_space.dtype), self.action_space.low,
-                       self.action_space.high)
+        return np.clip(
+            np.zeros(self.action_space.shape, self.action_space.dtype), self.action_space.low, self.action_space.high
+        )
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -90,8 +103,10 @@ class SingleAgentDuel(gymnasium.Env):
         return not self.decisions_only or bool(self._infos[self.agent].get("deciding", True))
 
     def _control_step(self, action) -> tuple[float, bool, bool]:
-        actions = {self.agent: action,
-                   self.other: self.opponent.act(self._observations[self.other], self._infos[self.other])}
+        actions = {
+            self.agent: action,
+            self.other: self.opponent.act(self._observations[self.other], self._infos[self.other]),
+        }
         self._observations, rewards, terminations, truncations, self._infos = self.duel.step(actions)
         return float(rewards[self.agent]), bool(terminations[self.agent]), bool(truncations[self.agent])
 

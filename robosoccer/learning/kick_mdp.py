@@ -44,9 +44,7 @@ class KickAction:
 def _all_actions() -> tuple[KickAction, ...]:
     n = len(KICK_JOINTS)
     return tuple(
-        KickAction(i, si, j, sj)
-        for i in range(n) for j in range(n) if i != j
-        for si in (1, -1) for sj in (1, -1)
+        KickAction(i, si, j, sj) for i in range(n) for j in range(n) if i != j for si in (1, -1) for sj in (1, -1)
     )
 
 

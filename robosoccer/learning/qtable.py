@@ -85,7 +85,11 @@ class QTable:
         return float(error)
 
     def q_learning_update(
-        self, state: State, action: int, reward: float, next_state: State | None,
+        self,
+        state: State,
+        action: int,
+        reward: float,
+        next_state: State | None,
         next_mask: np.ndarray | None = None,
     ) -> float:
         """Q(s,a) += alpha (r + gamma max_a' Q(s',a') - Q(s,a)); ``next_state`` None ends the episode.

@@ -160,8 +160,11 @@ class _Swarm:
         and a new swarm best."""
         rng, dims = self.rng, self.low.size
         r1, r2 = rng.uniform(0, action.r, dims), rng.uniform(0, action.r, dims)
-        velocity = action.w * self.v[i] + action.c1 * r1 * (self.pbest[i] - self.x[i]) \
+        velocity = (
+            action.w * self.v[i]
+            + action.c1 * r1 * (self.pbest[i] - self.x[i])
             + action.c2 * r2 * (self.gbest - self.x[i])
+        )
         limit = action.v * self.width
         velocity = np.clip(velocity, -limit, limit)
         position = self.x[i] + velocity
@@ -180,8 +183,9 @@ class _Swarm:
         return before, bool(new_pbest), bool(new_gbest)
 
     def result(self, iterations: int, stopped_by: str, actions_chosen=None) -> OptimisationResult:
-        return OptimisationResult(self.gbest.copy(), self.gbest_f, self.evaluations, iterations, self.history,
-                                  actions_chosen, stopped_by)
+        return OptimisationResult(
+            self.gbest.copy(), self.gbest_f, self.evaluations, iterations, self.history, actions_chosen, stopped_by
+        )
 
 
 def _should_stop(swarm: _Swarm, target: float | None, patience: int | None, stale: int) -> str | None:
@@ -192,9 +196,17 @@ def _should_stop(swarm: _Swarm, target: float | None, patience: int | None, stal
     return None
 
 
-def pso(f: Objective, low, high, budget: int, rng: np.random.Generator, particles: int = 20,
-        parameters: ParameterSet = STANDARD_PSO, target: float | None = None,
-        patience: int | None = None) -> OptimisationResult:
+def pso(
+    f: Objective,
+    low,
+    high,
+    budget: int,
+    rng: np.random.Generator,
+    particles: int = 20,
+    parameters: ParameterSet = STANDARD_PSO,
+    target: float | None = None,
+    patience: int | None = None,
+) -> OptimisationResult:
     """Plain PSO (eq. 1-2) with fixed parameters; the same moves and budget accounting as RSPSO."""
     swarm = _Swarm(f, low, high, particles, budget, rng)
     iterations, stale = 0, 0

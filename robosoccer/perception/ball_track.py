@@ -41,7 +41,10 @@ def track(first: Sighting, second: Sighting, line_x_m: float = 0.0) -> BallTrack
 
 
 def track_points(
-    first_time_s: float, first_xy: tuple[float, float], second_time_s: float, second_xy: tuple[float, float],
+    first_time_s: float,
+    first_xy: tuple[float, float],
+    second_time_s: float,
+    second_xy: tuple[float, float],
     line_x_m: float = 0.0,
 ) -> BallTrack:
     """The same from two points in any one planar frame (eq. 3-5), the line at x = ``line_x_m``."""

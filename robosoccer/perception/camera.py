@@ -99,8 +99,9 @@ def find_ball(rgb: np.ndarray, window: Window | None = None, image_size: tuple[i
 class HeadCamera:
     """Renders what a NAO's head cameras see and turns the ball's blob into a sighting."""
 
-    def __init__(self, client, robot: Nao, width_px: int = 160, height_px: int = 120,
-                 ball_body_id: int | None = None) -> None:
+    def __init__(
+        self, client, robot: Nao, width_px: int = 160, height_px: int = 120, ball_body_id: int | None = None
+    ) -> None:
         """``ball_body_id``: the ball, if the camera may skip rendering a view the ball is not in."""
         if width_px < 16 or height_px < 12:
             raise ValueError(f"camera resolution {width_px}x{height_px} is too small (at least 16x12)")
@@ -143,7 +144,11 @@ class HeadCamera:
         width, height = (self.width_px, self.height_px) if window is None else (window.width, window.height)
         projection = self._projection if window is None else self._window_projection(window)
         rgba = self.client.getCameraImage(
-            width, height, view, projection, renderer=p.ER_TINY_RENDERER,
+            width,
+            height,
+            view,
+            projection,
+            renderer=p.ER_TINY_RENDERER,
             flags=p.ER_NO_SEGMENTATION_MASK,  # not used; skipping it saves ~7% of a frame
         )[2]
         return np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3]
@@ -164,8 +169,13 @@ class HeadCamera:
         margin = BALL_DIAMETER_M / 2 + VIEW_MARGIN_M
         # signed distances beyond the near, right, left, bottom and top planes (not the far one: the
         # pitch's far corner is nearer than it, and we need not rely on how the renderer clips there)
-        beyond = (NEAR_M - forward, -forward * sin_h - left * cos_h, -forward * sin_h + left * cos_h,
-                  -forward * sin_v - up * cos_v, -forward * sin_v + up * cos_v)
+        beyond = (
+            NEAR_M - forward,
+            -forward * sin_h - left * cos_h,
+            -forward * sin_h + left * cos_h,
+            -forward * sin_v - up * cos_v,
+            -forward * sin_v + up * cos_v,
+        )
         return max(beyond) > margin
 
     def _window_projection(self, window: Window) -> list[float]:
@@ -189,8 +199,12 @@ class HeadCamera:
         margin = max(WINDOW_MARGIN_PX, math.ceil(blob.diameter_px))
         first_column, last_column, first_row, last_row = blob.box_px
         column, row = max(0, first_column - margin), max(0, first_row - margin)
-        return Window(column, row, min(self.width_px, last_column + margin + 1) - column,
-                      min(self.height_px, last_row + margin + 1) - row)
+        return Window(
+            column,
+            row,
+            min(self.width_px, last_column + margin + 1) - column,
+            min(self.height_px, last_row + margin + 1) - row,
+        )
 
     def _inside(self, blob: Blob, window: Window) -> bool:
         """The blob touches none of the window's edges that lie inside the image: the whole ball is in it."""

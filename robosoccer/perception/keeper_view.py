@@ -118,8 +118,10 @@ class KeeperPerception:
         if sighting is None:
             return None
         angle = heading + sighting.angle_rad
-        return (float(keeper_xy[0] + sighting.distance_m * math.cos(angle)),
-                float(keeper_xy[1] + sighting.distance_m * math.sin(angle)))
+        return (
+            float(keeper_xy[0] + sighting.distance_m * math.cos(angle)),
+            float(keeper_xy[1] + sighting.distance_m * math.sin(angle)),
+        )
 
     def sample(self, time_s: float, rng: np.random.Generator, keeper: TorsoState | None = None) -> None:
         """Take one sighting (call every 1 / sample_hz s). ``keeper``: the keeper's torso now, if already read."""
@@ -147,6 +149,13 @@ class KeeperPerception:
             return BallEstimate(self.last_sample_seen, age, newest.xy, (0.0, 0.0), 0.0, False, None, keeper)
         path = track_points(older.time_s, older.xy, newest.time_s, newest.xy, GOAL_LINE_X_M)
         return BallEstimate(
-            self.last_sample_seen, age, newest.xy, path.velocity_xy, path.speed_mps, path.approaching,
-            path.impact_y_m, keeper, tracked=True,
+            self.last_sample_seen,
+            age,
+            newest.xy,
+            path.velocity_xy,
+            path.speed_mps,
+            path.approaching,
+            path.impact_y_m,
+            keeper,
+            tracked=True,
         )

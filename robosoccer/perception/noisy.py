@@ -32,8 +32,9 @@ class NoiseModel:
             return 1.0
         return min(s.drop_max, s.drop_base + s.drop_per_m * true_distance_m)
 
-    def sight(self, time_s: float, true_distance_m: float, true_angle_rad: float,
-              rng: np.random.Generator) -> Sighting | None:
+    def sight(
+        self, time_s: float, true_distance_m: float, true_angle_rad: float, rng: np.random.Generator
+    ) -> Sighting | None:
         """A noisy sighting of a ball truly at (distance, bearing), or None for a dropped frame."""
         if true_distance_m > self.settings.max_range_m:
             return None

@@ -51,12 +51,21 @@ _CHUNK_ARRAYS = re.compile(r"duel_(\d{4})_chunk_(\d{4})\.npz")
 _CHUNK_NOTES = re.compile(r"duel_(\d{4})_chunk_(\d{4})\.json")
 _END = re.compile(r"duel_(\d{4})_end\.json")
 FRAME_ARRAYS = {  # name: (dtype kind, columns or None for a vector)
-    "frame": ("i", None), "time_s": ("f", None), "acted": ("b", None), "ball": ("f", POSE_WIDTH),
-    "striker_base": ("f", POSE_WIDTH), "keeper_base": ("f", POSE_WIDTH), "striker_joints": ("f", JOINT_COUNT),
-    "keeper_joints": ("f", JOINT_COUNT), "striker_action": ("f", 0), "keeper_action": ("f", 0),
+    "frame": ("i", None),
+    "time_s": ("f", None),
+    "acted": ("b", None),
+    "ball": ("f", POSE_WIDTH),
+    "striker_base": ("f", POSE_WIDTH),
+    "keeper_base": ("f", POSE_WIDTH),
+    "striker_joints": ("f", JOINT_COUNT),
+    "keeper_joints": ("f", JOINT_COUNT),
+    "striker_action": ("f", 0),
+    "keeper_action": ("f", 0),
 }
-INTERRUPTED = ("if it is an interrupted recording, load it with allow_partial=True (`robosoccer replay ... "
-               "--partial`) to keep its complete chunks")
+INTERRUPTED = (
+    "if it is an interrupted recording, load it with allow_partial=True (`robosoccer replay ... "
+    "--partial`) to keep its complete chunks"
+)
 MAX_MEMBER_BYTES = 64 * 1024 * 1024  # a chunk is far smaller; refuse anything that would blow up memory
 
 
@@ -145,16 +154,17 @@ def _recover_members(data: bytes) -> dict[str, bytes]:
     their local headers; stops at the first member that is cut or fails its CRC."""
     members: dict[str, bytes] = {}
     offset = 0
-    while offset + 30 <= len(data) and data[offset:offset + 4] == b"PK\x03\x04":
+    while offset + 30 <= len(data) and data[offset : offset + 4] == b"PK\x03\x04":
         (_, flags, method, _, _, crc, compressed, _, name_length, extra_length) = struct.unpack(
-            "<HHHHHIIIHH", data[offset + 4:offset + 30])
+            "<HHHHHIIIHH", data[offset + 4 : offset + 30]
+        )
         start = offset + 30 + name_length + extra_length
         if method != zipfile.ZIP_STORED or flags & 0x08 or start + compressed > len(data):
             break
-        payload = data[start:start + compressed]
+        payload = data[start : start + compressed]
         if zlib.crc32(payload) & 0xFFFFFFFF != crc:
             break
-        members[data[offset + 30:offset + 30 + name_length].decode("utf-8", "replace")] = payload
+        members[data[offset + 30 : offset + 30 + name_length].decode("utf-8", "replace")] = payload
         offset = start + compressed
     return members
 
@@ -164,13 +174,18 @@ def _check_local_header(data: bytes, info: zipfile.ZipInfo) -> None:
     sizes, while a partial load trusts the local headers: a file must not read one way strictly and
     another way partially)."""
     offset = info.header_offset
-    fields = data[offset + 4:offset + 30]
-    if data[offset:offset + 4] != b"PK\x03\x04" or len(fields) < 26:
+    fields = data[offset + 4 : offset + 30]
+    if data[offset : offset + 4] != b"PK\x03\x04" or len(fields) < 26:
         raise zipfile.BadZipFile(f"member {info.filename} has no local header")
     (_, flags, method, _, _, crc, compressed, size, name_length, _) = struct.unpack("<HHHHHIIIHH", fields)
-    name = data[offset + 30:offset + 30 + name_length].decode("utf-8", "replace")
-    if (method, crc, compressed, size, name) != (info.compress_type, info.CRC, info.compress_size, info.file_size,
-                                                 info.filename) and not flags & 0x08:
+    name = data[offset + 30 : offset + 30 + name_length].decode("utf-8", "replace")
+    if (method, crc, compressed, size, name) != (
+        info.compress_type,
+        info.CRC,
+        info.compress_size,
+        info.file_size,
+        info.filename,
+    ) and not flags & 0x08:
         raise zipfile.BadZipFile(f"member {info.filename}'s local header disagrees with the zip's directory")
 
 
@@ -188,8 +203,10 @@ def _read_members(path: Path, allow_partial: bool) -> tuple[dict[str, bytes], bo
             members = {}
             for info in archive.infolist():
                 if info.file_size > MAX_MEMBER_BYTES:
-                    raise ReplayError(f"{path}: member {info.filename} is {info.file_size} bytes, more than a "
-                                      "replay holds: not a robosoccer replay")
+                    raise ReplayError(
+                        f"{path}: member {info.filename} is {info.file_size} bytes, more than a "
+                        "replay holds: not a robosoccer replay"
+                    )
                 _check_local_header(data, info)
                 members[info.filename] = archive.read(info)  # checks each member's CRC
         return members, True
@@ -197,8 +214,9 @@ def _read_members(path: Path, allow_partial: bool) -> tuple[dict[str, bytes], bo
         raise
     except (zipfile.BadZipFile, zlib.error, EOFError, ValueError, NotImplementedError, OverflowError) as error:
         if not allow_partial:
-            raise ReplayError(f"{path}: not a complete replay ({error}): the file is damaged or cut short; "
-                              f"{INTERRUPTED}") from None
+            raise ReplayError(
+                f"{path}: not a complete replay ({error}): the file is damaged or cut short; {INTERRUPTED}"
+            ) from None
     members = _recover_members(data)
     if HEADER not in members:
         raise ReplayError(f"{path}: no complete replay header: nothing to recover")
@@ -224,8 +242,11 @@ def _arrays(data: bytes, name: str, path: Path) -> dict[str, np.ndarray]:
     for key, (kind, columns) in FRAME_ARRAYS.items():
         array = arrays[key]
         ok_kind = array.dtype.kind == kind
-        ok_shape = array.shape == (n,) if columns is None else (
-            array.ndim == 2 and array.shape[0] == n and (columns == 0 or array.shape[1] == columns))
+        ok_shape = (
+            array.shape == (n,)
+            if columns is None
+            else (array.ndim == 2 and array.shape[0] == n and (columns == 0 or array.shape[1] == columns))
+        )
         if not (ok_kind and ok_shape):
             raise ReplayError(f"{path}: member {name}: array {key} has dtype {array.dtype} and shape {array.shape}")
         if kind == "f" and not np.all(np.isfinite(array)):
@@ -279,8 +300,13 @@ def load_replay(path: str | Path, allow_partial: bool = False) -> Replay:
             events += notes["events"]
             decisions += notes["decisions"]
             c += 1
-        stray = [n for n in members if (m := _CHUNK_ARRAYS.fullmatch(n) or _CHUNK_NOTES.fullmatch(n))
-                 and int(m.group(1)) == d and int(m.group(2)) >= c]
+        stray = [
+            n
+            for n in members
+            if (m := _CHUNK_ARRAYS.fullmatch(n) or _CHUNK_NOTES.fullmatch(n))
+            and int(m.group(1)) == d
+            and int(m.group(2)) >= c
+        ]
         if stray and complete:
             raise ReplayError(f"{path}: duel {d} has chunks {sorted(stray)} out of sequence")
         if not chunks:

@@ -55,22 +55,54 @@ def _field_traces(go) -> list:
     """The static scene: grass, the lines near the goal, the goal frame."""
     x0, x1 = VIEW_X_M
     y0, y1 = VIEW_Y_M
-    traces = [go.Mesh3d(x=[x0, x1, x1, x0], y=[y0, y0, y1, y1], z=[0, 0, 0, 0], i=[0, 0], j=[1, 2], k=[2, 3],
-                        color="#2e7d32", opacity=1.0, hoverinfo="skip", name="grass", showlegend=False)]
+    traces = [
+        go.Mesh3d(
+            x=[x0, x1, x1, x0],
+            y=[y0, y0, y1, y1],
+            z=[0, 0, 0, 0],
+            i=[0, 0],
+            j=[1, 2],
+            k=[2, 3],
+            color="#2e7d32",
+            opacity=1.0,
+            hoverinfo="skip",
+            name="grass",
+            showlegend=False,
+        )
+    ]
     line = GOAL_LINE_X_M
     lines = [((line, line), (y0, y1))]
     for length, width in ((PENALTY_AREA_LENGTH_M, PENALTY_AREA_WIDTH_M), (GOAL_AREA_LENGTH_M, GOAL_AREA_WIDTH_M)):
         half = width / 2
         lines.append(((line, line + length, line + length, line), (-half, -half, half, half)))
     for xs, ys in lines:
-        traces.append(go.Scatter3d(x=xs, y=ys, z=[0.002] * len(xs), mode="lines", line={"color": "white", "width": 4},
-                                   hoverinfo="skip", showlegend=False))
+        traces.append(
+            go.Scatter3d(
+                x=xs,
+                y=ys,
+                z=[0.002] * len(xs),
+                mode="lines",
+                line={"color": "white", "width": 4},
+                hoverinfo="skip",
+                showlegend=False,
+            )
+        )
     half, height, back = GOAL_INNER_WIDTH_M / 2, GOAL_INNER_HEIGHT_M, line - GOAL_DEPTH_M
     frame_x = [line, line, line, line, None, line, back, back, line, None, line, back, back, line]
     frame_y = [-half, -half, half, half, None, -half, -half, -half, -half, None, half, half, half, half]
     frame_z = [0, height, height, 0, None, height, height, 0, 0, None, height, height, 0, 0]
-    traces.append(go.Scatter3d(x=frame_x, y=frame_y, z=frame_z, mode="lines", line={"color": "#eeeeee", "width": 8},
-                               hoverinfo="skip", name="goal", showlegend=False))
+    traces.append(
+        go.Scatter3d(
+            x=frame_x,
+            y=frame_y,
+            z=frame_z,
+            mode="lines",
+            line={"color": "#eeeeee", "width": 8},
+            hoverinfo="skip",
+            name="goal",
+            showlegend=False,
+        )
+    )
     return traces
 
 
@@ -116,39 +148,105 @@ def export_html(replay: Replay, out: str | Path, fps: float = 10.0, progress: bo
             data = []
             for agent, body in bodies.items():
                 xs, ys, zs = _skeleton(client, body, edges[agent])
-                data.append(go.Scatter3d(x=xs, y=ys, z=zs, mode="lines+markers", name=agent,
-                                         line={"color": _hex(TEAM_COLOURS[agent]), "width": 7},
-                                         marker={"size": 2.5, "color": _hex(TEAM_COLOURS[agent])}))
+                data.append(
+                    go.Scatter3d(
+                        x=xs,
+                        y=ys,
+                        z=zs,
+                        mode="lines+markers",
+                        name=agent,
+                        line={"color": _hex(TEAM_COLOURS[agent]), "width": 7},
+                        marker={"size": 2.5, "color": _hex(TEAM_COLOURS[agent])},
+                    )
+                )
             ball = ref.duel.arrays["ball"][ref.frame]
-            data.append(go.Scatter3d(x=[ball[0]], y=[ball[1]], z=[ball[2]], mode="markers", name="ball",
-                                     marker={"size": 7, "color": "#ff7f0e"}))
+            data.append(
+                go.Scatter3d(
+                    x=[ball[0]],
+                    y=[ball[1]],
+                    z=[ball[2]],
+                    mode="markers",
+                    name="ball",
+                    marker={"size": 7, "color": "#ff7f0e"},
+                )
+            )
             caption = "<br>".join(overlay_text(replay, ref)) + "<br><br>" + _decisions_text(ref)
-            frames.append(go.Frame(data=data, name=str(i), traces=[0, 1, 2], layout={"annotations": [
-                {"text": caption, "x": 1.0, "y": 0.98, "xref": "paper", "yref": "paper", "xanchor": "left",
-                 "yanchor": "top", "showarrow": False, "align": "left", "font": {"size": 12}}]}))
+            frames.append(
+                go.Frame(
+                    data=data,
+                    name=str(i),
+                    traces=[0, 1, 2],
+                    layout={
+                        "annotations": [
+                            {
+                                "text": caption,
+                                "x": 1.0,
+                                "y": 0.98,
+                                "xref": "paper",
+                                "yref": "paper",
+                                "xanchor": "left",
+                                "yanchor": "top",
+                                "showarrow": False,
+                                "align": "left",
+                                "font": {"size": 12},
+                            }
+                        ]
+                    },
+                )
+            )
     finally:
         scene.close()
     figure = go.Figure(data=[*frames[0].data, *_field_traces(go)], frames=frames)
     duration = round(1000 / fps)
-    play = {"args": [None, {"frame": {"duration": duration, "redraw": True}, "fromcurrent": True,
-                            "transition": {"duration": 0}}], "label": "play", "method": "animate"}
-    pause = {"args": [[None], {"frame": {"duration": 0, "redraw": False}, "mode": "immediate"}], "label": "pause",
-             "method": "animate"}
-    steps = [{"args": [[str(i)], {"frame": {"duration": 0, "redraw": True}, "mode": "immediate"}],
-              "label": f"{float(ref.duel.arrays['time_s'][ref.frame]):.1f}", "method": "animate"}
-             for i, ref in enumerate(refs)]
+    play = {
+        "args": [
+            None,
+            {"frame": {"duration": duration, "redraw": True}, "fromcurrent": True, "transition": {"duration": 0}},
+        ],
+        "label": "play",
+        "method": "animate",
+    }
+    pause = {
+        "args": [[None], {"frame": {"duration": 0, "redraw": False}, "mode": "immediate"}],
+        "label": "pause",
+        "method": "animate",
+    }
+    steps = [
+        {
+            "args": [[str(i)], {"frame": {"duration": 0, "redraw": True}, "mode": "immediate"}],
+            "label": f"{float(ref.duel.arrays['time_s'][ref.frame]):.1f}",
+            "method": "animate",
+        }
+        for i, ref in enumerate(refs)
+    ]
     figure.update_layout(
-        title=f"robosoccer replay: {Path(replay.path).name}", width=1150, height=720,
-        margin={"l": 0, "r": 330, "t": 40, "b": 0}, annotations=frames[0].layout.annotations,
-        scene={"xaxis": {"range": list(VIEW_X_M), "title": "x (m)"},
-               "yaxis": {"range": list(VIEW_Y_M), "title": "y (m)"},
-               "zaxis": {"range": [0, 1.2], "title": "z (m)"}, "aspectmode": "manual",
-               "aspectratio": {"x": (VIEW_X_M[1] - VIEW_X_M[0]) / 2, "y": (VIEW_Y_M[1] - VIEW_Y_M[0]) / 2, "z": 0.6},
-               "camera": {"eye": {"x": 1.1, "y": 0.9, "z": 0.55}, "center": {"x": -0.1, "y": 0, "z": -0.2}}},
-        updatemenus=[{"type": "buttons", "buttons": [play, pause], "x": 0.02, "y": 0.02, "xanchor": "left",
-                      "yanchor": "bottom", "direction": "left"}],
+        title=f"robosoccer replay: {Path(replay.path).name}",
+        width=1150,
+        height=720,
+        margin={"l": 0, "r": 330, "t": 40, "b": 0},
+        annotations=frames[0].layout.annotations,
+        scene={
+            "xaxis": {"range": list(VIEW_X_M), "title": "x (m)"},
+            "yaxis": {"range": list(VIEW_Y_M), "title": "y (m)"},
+            "zaxis": {"range": [0, 1.2], "title": "z (m)"},
+            "aspectmode": "manual",
+            "aspectratio": {"x": (VIEW_X_M[1] - VIEW_X_M[0]) / 2, "y": (VIEW_Y_M[1] - VIEW_Y_M[0]) / 2, "z": 0.6},
+            "camera": {"eye": {"x": 1.1, "y": 0.9, "z": 0.55}, "center": {"x": -0.1, "y": 0, "z": -0.2}},
+        },
+        updatemenus=[
+            {
+                "type": "buttons",
+                "buttons": [play, pause],
+                "x": 0.02,
+                "y": 0.02,
+                "xanchor": "left",
+                "yanchor": "bottom",
+                "direction": "left",
+            }
+        ],
         sliders=[{"steps": steps, "x": 0.15, "len": 0.8, "y": 0.02, "currentvalue": {"prefix": "t (s) "}}],
-        legend={"x": 0.02, "y": 0.95})
+        legend={"x": 0.02, "y": 0.95},
+    )
     out.parent.mkdir(parents=True, exist_ok=True)
     temporary = out.with_name(out.name + ".part")
     figure.write_html(temporary, include_plotlyjs=True, full_html=True, auto_play=False)

@@ -65,8 +65,9 @@ def action_row(action: Any) -> np.ndarray:
 
 
 class ReplayRecorder:
-    def __init__(self, path: str | Path, env, match: dict[str, Any] | None = None,
-                 chunk_frames: int = DEFAULT_CHUNK_FRAMES) -> None:
+    def __init__(
+        self, path: str | Path, env, match: dict[str, Any] | None = None, chunk_frames: int = DEFAULT_CHUNK_FRAMES
+    ) -> None:
         if chunk_frames < 1:
             raise ValueError(f"chunk_frames must be at least 1, got {chunk_frames}")
         self.env = env
@@ -74,11 +75,17 @@ class ReplayRecorder:
         self.writer = ZipAppender(Path(path))
         self.error: OSError | None = None  # the write that failed; nothing is written after it
         self.duels_kept = 0  # duels whose end is written
-        header = {"format": FORMAT, "version": VERSION,
-                  "created_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
-                  "env_config": env.config.model_dump(mode="json"), "action_mode": env.action_mode,
-                  "max_cycles": env.max_cycles, "control_hz": env.config.control_hz, "chunk_frames": chunk_frames,
-                  "match": jsonable(match or {})}
+        header = {
+            "format": FORMAT,
+            "version": VERSION,
+            "created_utc": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+            "env_config": env.config.model_dump(mode="json"),
+            "action_mode": env.action_mode,
+            "max_cycles": env.max_cycles,
+            "control_hz": env.config.control_hz,
+            "chunk_frames": chunk_frames,
+            "match": jsonable(match or {}),
+        }
         self.duel = -1
         self._labels: dict[str, Any] = {}
         self._frames: list[dict[str, Any]] = []
@@ -110,8 +117,9 @@ class ReplayRecorder:
         """What ``agent`` chose before the coming step, and why (stored with the frame that step makes)."""
         if self.error is not None:
             return
-        self._notes["decisions"].append({"frame": self._frame + 1 if self._in_duel else 0, "agent": agent,
-                                         "decision": jsonable(decision)})
+        self._notes["decisions"].append(
+            {"frame": self._frame + 1 if self._in_duel else 0, "agent": agent, "decision": jsonable(decision)}
+        )
 
     # --- observer hooks --------------------------------------------------------------------------
     def on_reset(self, env, seed: int | None, options: dict | None) -> None:
@@ -131,26 +139,41 @@ class ReplayRecorder:
         self._frame += 1
         self._add_frame(env, actions)
         touches = env.scene.ball.touches
-        for touch in touches[self._touches_seen:]:
-            self._notes["events"].append({"frame": self._frame, "type": "touch", "who": touch.who,
-                                          "time_s": touch.time_s})
+        for touch in touches[self._touches_seen :]:
+            self._notes["events"].append(
+                {"frame": self._frame, "type": "touch", "who": touch.who, "time_s": touch.time_s}
+            )
         self._touches_seen = len(touches)
         if len(self._frames) >= self.chunk_frames:
             self._write_chunk()
         if not env.agents:  # the duel has ended
-            self._notes["events"].append({"frame": self._frame, "type": "outcome", "outcome": env.outcome,
-                                          "time_s": env.scene.time_s})
-            self._end_duel({"outcome": env.outcome, "cycles": env.cycles, "time_s": env.scene.time_s,
-                            "decided_at_s": env.referee.decided_at_s,
-                            "touches": [[t.who, t.time_s] for t in touches]})
+            self._notes["events"].append(
+                {"frame": self._frame, "type": "outcome", "outcome": env.outcome, "time_s": env.scene.time_s}
+            )
+            self._end_duel(
+                {
+                    "outcome": env.outcome,
+                    "cycles": env.cycles,
+                    "time_s": env.scene.time_s,
+                    "decided_at_s": env.referee.decided_at_s,
+                    "touches": [[t.who, t.time_s] for t in touches],
+                }
+            )
 
     # --- writing ---------------------------------------------------------------------------------
     def _add_frame(self, env, actions: dict[str, Any] | None) -> None:
         scene = env.scene
         striker, keeper = scene.robots[STRIKER].recorded_pose(), scene.robots[KEEPER].recorded_pose()
-        frame = {"frame": self._frame, "time_s": scene.time_s, "acted": actions is not None,
-                 "ball": scene.ball.recorded_pose(), "striker_base": striker[:7], "striker_joints": striker[7:],
-                 "keeper_base": keeper[:7], "keeper_joints": keeper[7:]}
+        frame = {
+            "frame": self._frame,
+            "time_s": scene.time_s,
+            "acted": actions is not None,
+            "ball": scene.ball.recorded_pose(),
+            "striker_base": striker[:7],
+            "striker_joints": striker[7:],
+            "keeper_base": keeper[:7],
+            "keeper_joints": keeper[7:],
+        }
         for agent, key in ((STRIKER, "striker_action"), (KEEPER, "keeper_action")):
             size = int(np.prod(env.action_space(agent).shape)) or 1
             frame[key] = action_row(actions[agent]) if actions is not None else np.zeros(size)
@@ -159,8 +182,12 @@ class ReplayRecorder:
     def _write_chunk(self) -> None:
         if not self._frames:
             return
-        arrays = {key: np.stack([f[key] for f in self._frames]) if np.ndim(self._frames[0][key])
-                  else np.array([f[key] for f in self._frames]) for key in self._frames[0]}
+        arrays = {
+            key: np.stack([f[key] for f in self._frames])
+            if np.ndim(self._frames[0][key])
+            else np.array([f[key] for f in self._frames])
+            for key in self._frames[0]
+        }
         arrays["frame"] = arrays["frame"].astype(np.int64)
         arrays["acted"] = arrays["acted"].astype(bool)
         arrays_name, notes_name = chunk_names(self.duel, self._chunk)

@@ -39,8 +39,10 @@ class Verification:
         if self.exact:
             return f"exact match: {self.duels} duel(s), {self.frames} frames re-simulated bit for bit"
         m = self.mismatch
-        return (f"MISMATCH in duel {m.duel} at frame {m.frame}: {m.what} differs (largest difference "
-                f"{m.largest_difference:.3g}); {self.frames} frames matched before it")
+        return (
+            f"MISMATCH in duel {m.duel} at frame {m.frame}: {m.what} differs (largest difference "
+            f"{m.largest_difference:.3g}); {self.frames} frames matched before it"
+        )
 
 
 def _action(row: np.ndarray, space) -> object:
@@ -51,8 +53,13 @@ def _action(row: np.ndarray, space) -> object:
 
 def _frame_poses(env) -> dict[str, np.ndarray]:
     striker, keeper = env.scene.robots[STRIKER].recorded_pose(), env.scene.robots[KEEPER].recorded_pose()
-    return {"ball": env.scene.ball.recorded_pose(), "striker_base": striker[:7], "striker_joints": striker[7:],
-            "keeper_base": keeper[:7], "keeper_joints": keeper[7:]}
+    return {
+        "ball": env.scene.ball.recorded_pose(),
+        "striker_base": striker[:7],
+        "striker_joints": striker[7:],
+        "keeper_base": keeper[:7],
+        "keeper_joints": keeper[7:],
+    }
 
 
 def _compare(env, duel, frame: int) -> Mismatch | None:
@@ -83,10 +90,15 @@ def verify_replay(replay: Replay, progress: bool = False) -> Verification:
             frames += 1
             for k in range(1, duel.frames):
                 if not env.agents:
-                    return Verification(len(replay.duels), frames, Mismatch(duel.index, k, "duel length (the "
-                                        "re-simulated duel ended earlier)", float("nan")))
-                actions = {STRIKER: _action(duel.arrays["striker_action"][k], env.action_space(STRIKER)),
-                           KEEPER: _action(duel.arrays["keeper_action"][k], env.action_space(KEEPER))}
+                    return Verification(
+                        len(replay.duels),
+                        frames,
+                        Mismatch(duel.index, k, "duel length (the re-simulated duel ended earlier)", float("nan")),
+                    )
+                actions = {
+                    STRIKER: _action(duel.arrays["striker_action"][k], env.action_space(STRIKER)),
+                    KEEPER: _action(duel.arrays["keeper_action"][k], env.action_space(KEEPER)),
+                }
                 env.step(actions)
                 if (m := _compare(env, duel, k)) is not None:
                     return Verification(len(replay.duels), frames, m)

@@ -76,9 +76,10 @@ def overlay_text(replay: Replay, ref: FrameRef) -> list[str]:
     if decided and decided[0]["outcome"] == "goal":
         score["goals"] += 1
     state = decided[0]["outcome"].upper() if decided else "in play"
-    return [f"duel {duel.index + 1}/{len(replay.duels)}  {start.get('striker', '?')} vs {start.get('keeper', '?')}",
-            f"t {time_s:5.2f} s  {state}   score: {score['goals']} goals in {score['duels'] + (1 if decided else 0)} "
-            "duels"]
+    return [
+        f"duel {duel.index + 1}/{len(replay.duels)}  {start.get('striker', '?')} vs {start.get('keeper', '?')}",
+        f"t {time_s:5.2f} s  {state}   score: {score['goals']} goals in {score['duels'] + (1 if decided else 0)} duels",
+    ]
 
 
 def _draw_overlay(image: np.ndarray, lines: list[str]) -> np.ndarray:
@@ -107,8 +108,14 @@ def rendered_frames(replay: Replay, fps: float, width_px: int, height_px: int) -
         scene.close()
 
 
-def export_video(replay: Replay, out: str | Path, fps: float = 15.0, width_px: int = 480, height_px: int = 360,
-                 progress: bool = False) -> Path:
+def export_video(
+    replay: Replay,
+    out: str | Path,
+    fps: float = 15.0,
+    width_px: int = 480,
+    height_px: int = 360,
+    progress: bool = False,
+) -> Path:
     """Write the replay as a GIF or an MP4 (by ``out``'s suffix); returns the path."""
     from tqdm import tqdm
 
@@ -118,8 +125,13 @@ def export_video(replay: Replay, out: str | Path, fps: float = 15.0, width_px: i
     if width_px % 8 or height_px % 8:
         raise ValueError(f"width and height must be multiples of 8 (video encoders), got {width_px}x{height_px}")
     total = exported_frame_count(replay, fps)
-    frames = tqdm(rendered_frames(replay, fps, width_px, height_px), total=total, desc="export", unit="frame",
-                  disable=not progress)
+    frames = tqdm(
+        rendered_frames(replay, fps, width_px, height_px),
+        total=total,
+        desc="export",
+        unit="frame",
+        disable=not progress,
+    )
     out.parent.mkdir(parents=True, exist_ok=True)
     temporary = out.with_name(out.name + ".part" + out.suffix)
     try:
@@ -127,14 +139,22 @@ def export_video(replay: Replay, out: str | Path, fps: float = 15.0, width_px: i
             from PIL import Image
 
             pictures = [Image.fromarray(f).quantize(colors=128, method=Image.Quantize.MEDIANCUT) for f in frames]
-            pictures[0].save(temporary, save_all=True, append_images=pictures[1:], duration=round(1000 / fps),
-                             loop=0, optimize=False)
+            pictures[0].save(
+                temporary, save_all=True, append_images=pictures[1:], duration=round(1000 / fps), loop=0, optimize=False
+            )
         else:
             import imageio_ffmpeg
 
-            writer = imageio_ffmpeg.write_frames(str(temporary), (width_px, height_px), fps=fps, codec="libx264",
-                                                 pix_fmt_out="yuv420p", macro_block_size=8, quality=7,
-                                                 ffmpeg_log_level="error")
+            writer = imageio_ffmpeg.write_frames(
+                str(temporary),
+                (width_px, height_px),
+                fps=fps,
+                codec="libx264",
+                pix_fmt_out="yuv420p",
+                macro_block_size=8,
+                quality=7,
+                ffmpeg_log_level="error",
+            )
             writer.send(None)
             for frame in frames:
                 writer.send(np.ascontiguousarray(frame))
@@ -153,8 +173,10 @@ def has_display() -> bool:
 def view(replay: Replay, speed: float = 1.0) -> None:
     """Replay in the PyBullet GUI; returns when the window is closed."""
     if not has_display():
-        raise NoDisplayError("no display here (DISPLAY is not set) for the PyBullet GUI: use "
-                             "`robosoccer replay export FILE -o out.mp4` (or .gif, .html) and watch that")
+        raise NoDisplayError(
+            "no display here (DISPLAY is not set) for the PyBullet GUI: use "
+            "`robosoccer replay export FILE -o out.mp4` (or .gif, .html) and watch that"
+        )
     import pybullet as p
 
     from robosoccer.sim.scene import PenaltyScene
@@ -185,8 +207,12 @@ def view(replay: Replay, speed: float = 1.0) -> None:
                 index, last = min(index + 1, len(refs) - 1), time.monotonic()
             if index != shown:
                 show(scene, refs[index])
-                text_id = client.addUserDebugText(" | ".join(overlay_text(replay, refs[index])), [-4.5, 0, 1.2],
-                                                  textColorRGB=[1, 1, 1], replaceItemUniqueId=text_id)
+                text_id = client.addUserDebugText(
+                    " | ".join(overlay_text(replay, refs[index])),
+                    [-4.5, 0, 1.2],
+                    textColorRGB=[1, 1, 1],
+                    replaceItemUniqueId=text_id,
+                )
                 shown = index
             time.sleep(0.005)
     finally:

@@ -63,9 +63,17 @@ def aim_margin(distance_m: float, spread_deg: float, spread_sigmas: float = 1.5)
     return BALL_RADIUS_M + distance_m * math.tan(math.radians(spread_sigmas * spread_deg))
 
 
-def best_target(ball_xy, keeper_y_m: float | None, ball_speed_mps: float, spread_deg: float,
-                reach: KeeperReach | None = None, candidates: int = 151, goal_line_x_m: float = GOAL_LINE_X_M,
-                spread_sigmas: float = 1.5, allowed: Callable[[np.ndarray], np.ndarray] | None = None) -> Target:
+def best_target(
+    ball_xy,
+    keeper_y_m: float | None,
+    ball_speed_mps: float,
+    spread_deg: float,
+    reach: KeeperReach | None = None,
+    candidates: int = 151,
+    goal_line_x_m: float = GOAL_LINE_X_M,
+    spread_sigmas: float = 1.5,
+    allowed: Callable[[np.ndarray], np.ndarray] | None = None,
+) -> Target:
     """The point T on the goal line the keeper needs longest to reach compared with the ball; with no
     keeper (``keeper_y_m`` None) the middle of the goal mouth. The margin can squeeze the mouth to its
     centre (a far, wild shot): T is then the centre. ``allowed`` (points' y -> bool mask) leaves out
@@ -98,8 +106,10 @@ def exit_y(ball_xy, line_y, goal_line_x_m: float = GOAL_LINE_X_M):
     ball is over the line (its centre a radius behind it): an oblique shot drifts on by the radius
     times the tangent of its angle, towards the post it is heading for."""
     ball = np.asarray(ball_xy, dtype=np.float64)
-    return np.asarray(line_y, dtype=np.float64) + (np.asarray(line_y) - ball[1]) / (ball[0] - goal_line_x_m) \
-        * BALL_RADIUS_M
+    return (
+        np.asarray(line_y, dtype=np.float64)
+        + (np.asarray(line_y) - ball[1]) / (ball[0] - goal_line_x_m) * BALL_RADIUS_M
+    )
 
 
 def direction_to(ball_xy, target: Target, goal_line_x_m: float = GOAL_LINE_X_M) -> float:

@@ -135,8 +135,9 @@ def robots_clear(position, speed_mps: float, end: PathEnd, robot_points: np.ndar
     return bool(np.all(dx * dx + dy * dy > clearance * clearance))
 
 
-def early_outcome(position, velocity, spin, keeper_touched: bool, goal: GoalFrame, rule: EarlyCallRule,
-                  robot_points) -> str | None:
+def early_outcome(
+    position, velocity, spin, keeper_touched: bool, goal: GoalFrame, rule: EarlyCallRule, robot_points
+) -> str | None:
     """The settled outcome, or None while it could still change. ``robot_points`` is called only when
     the ball's path alone allows a call (it reads the robots from the world)."""
     if not is_rolling(position, velocity, spin, rule):

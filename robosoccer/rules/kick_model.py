@@ -63,8 +63,16 @@ class KickModel:
         (b0, b_pow), *_ = np.linalg.lstsq(design[:, [0, 2]], speeds, rcond=None)
         residual = deviations - design @ np.array([a0, a_off, a_pow])
         spread = float(np.sqrt(residual @ residual / max(1, n - 3)))
-        return cls(float(a0), float(a_off), float(a_pow), float(b0), float(b_pow), spread,
-                   (float(offsets.min()), float(offsets.max())), n)
+        return cls(
+            float(a0),
+            float(a_off),
+            float(a_pow),
+            float(b0),
+            float(b_pow),
+            spread,
+            (float(offsets.min()), float(offsets.max())),
+            n,
+        )
 
     def save(self, path: str | Path) -> None:
         write_atomically(Path(path), (json.dumps(asdict(self), indent=2) + "\n").encode())

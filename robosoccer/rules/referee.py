@@ -34,9 +34,14 @@ OUTCOMES = (GOAL, SAVE, WIDE, SHORT, TIMEOUT, ABORTED)
 
 def early_rule(settings: RefereeConfig, deceleration_mps2: float, **overrides: float) -> EarlyCallRule:
     """The early call's thresholds from the referee's settings (``overrides`` replace any of them)."""
-    values = {"line_margin_m": settings.early_line_margin_m, "post_margin_m": settings.early_post_margin_m,
-              "robot_margin_m": settings.early_robot_margin_m, "reach_speed_mps": settings.early_reach_speed_mps,
-              "reach_cap_m": settings.early_reach_cap_m, "slip_mps": settings.early_slip_mps}
+    values = {
+        "line_margin_m": settings.early_line_margin_m,
+        "post_margin_m": settings.early_post_margin_m,
+        "robot_margin_m": settings.early_robot_margin_m,
+        "reach_speed_mps": settings.early_reach_speed_mps,
+        "reach_cap_m": settings.early_reach_cap_m,
+        "slip_mps": settings.early_slip_mps,
+    }
     return EarlyCallRule(deceleration_mps2=deceleration_mps2, **{**values, **overrides})
 
 
@@ -78,8 +83,9 @@ class Referee:
         link positions of both robots, read only when needed); with decide_early it ends the duel."""
         if not self.wants_early_check:
             return None
-        call = early_outcome(ball_xyz, ball_velocity, ball_spin, keeper_touched, self.goal, self.early_rule,
-                             robot_points)
+        call = early_outcome(
+            ball_xyz, ball_velocity, ball_spin, keeper_touched, self.goal, self.early_rule, robot_points
+        )
         if call is None:
             return None
         if not self.settings.decide_early:
@@ -88,9 +94,7 @@ class Referee:
         self.outcome, self.decided_at_s = call, time_s
         return call
 
-    def check(
-        self, time_s: float, ball_xyz: np.ndarray, ball_speed_mps: float, keeper_touched: bool
-    ) -> str | None:
+    def check(self, time_s: float, ball_xyz: np.ndarray, ball_speed_mps: float, keeper_touched: bool) -> str | None:
         """Decide the duel if this physics step ends it; once decided, the outcome sticks."""
         if self.outcome is not None:
             return self.outcome
@@ -100,9 +104,7 @@ class Referee:
             self.decided_at_s = time_s
         return outcome
 
-    def _decide(
-        self, time_s: float, ball_xyz: np.ndarray, ball_speed_mps: float, keeper_touched: bool
-    ) -> str | None:
+    def _decide(self, time_s: float, ball_xyz: np.ndarray, ball_speed_mps: float, keeper_touched: bool) -> str | None:
         x, y, z = float(ball_xyz[0]), float(ball_xyz[1]), float(ball_xyz[2])
         missed = SAVE if keeper_touched else WIDE
         if x < self.goal.line_x_m - BALL_RADIUS_M:  # the whole ball is over the goal line

@@ -86,9 +86,7 @@ class Ball:
             if body_id not in touching:
                 continue
             last = self.touches[-1] if self.touches else None
-            continuing = (
-                last is not None and last.who == who and time_s - self._last_contact_s[who] < TOUCH_GAP_S
-            )
+            continuing = last is not None and last.who == who and time_s - self._last_contact_s[who] < TOUCH_GAP_S
             if not continuing:
                 self.touches.append(Touch(who, time_s))
                 self._touched_by.add(who)

@@ -104,8 +104,9 @@ def ball_carpet(client, half_extents_m, centre_xyz_m, materials: Materials = DEF
     the carpet's rolling friction brakes the ball alone, not the feet, and the ball bounces on it while
     feet land dead (``robosoccer.sim.materials``). Tests lay a longer one to roll a fast ball out.
     """
-    box = client.createCollisionShape(client.GEOM_BOX, halfExtents=list(half_extents_m),
-                                      collisionFramePosition=list(centre_xyz_m))
+    box = client.createCollisionShape(
+        client.GEOM_BOX, halfExtents=list(half_extents_m), collisionFramePosition=list(centre_xyz_m)
+    )
     # A body without a visual shape is drawn by its collision shape: a speck out of sight instead.
     speck = client.createVisualShape(client.GEOM_SPHERE, radius=1e-4, visualFramePosition=[0.0, 0.0, -1.0])
     body = client.createMultiBody(baseMass=0.0, baseCollisionShapeIndex=box, baseVisualShapeIndex=speck)

@@ -192,8 +192,12 @@ def _read_motion(path: Path) -> Motion:
         except (TypeError, ValueError):
             raise MotionError(f"{path}, keyframe {k}: times and angles must be numbers") from None
     try:
-        return Motion(str(data.get("name", path.stem)), tuple(keys), data.get("interpolation", "smooth"),
-                      str(data.get("description", "")))
+        return Motion(
+            str(data.get("name", path.stem)),
+            tuple(keys),
+            data.get("interpolation", "smooth"),
+            str(data.get("description", "")),
+        )
     except MotionError as error:
         raise MotionError(f"{path}: {error}") from None
 

@@ -406,8 +406,11 @@ class Nao:
         """
         client = self.client
         name = client.getBodyInfo(self.body_id)[1]  # the URDF robot name
-        earlier = sum(1 for k in range(client.getNumBodies())
-                      if (b := client.getBodyUniqueId(k)) < self.body_id and client.getBodyInfo(b)[1] == name)
+        earlier = sum(
+            1
+            for k in range(client.getNumBodies())
+            if (b := client.getBodyUniqueId(k)) < self.body_id and client.getBodyInfo(b)[1] == name
+        )
         if earlier >= MAX_ROBOTS_PER_WORLD:
             raise ValueError(f"at most {MAX_ROBOTS_PER_WORLD} NAOs fit in one world (one collision group bit each)")
         group = _FIRST_ROBOT_GROUP << earlier
@@ -445,8 +448,9 @@ class Nao:
         """Put the robot in a ``recorded_pose`` kinematically (for viewing; velocities are zeroed)."""
         pose = np.asarray(pose, dtype=np.float64)
         self.client.resetBasePositionAndOrientation(self.body_id, pose[:3].tolist(), pose[3:7].tolist())
-        self.client.resetJointStatesMultiDof(self.body_id, self._all_indices, [[v] for v in pose[7:].tolist()],
-                                             [[0.0]] * len(self._all_indices))
+        self.client.resetJointStatesMultiDof(
+            self.body_id, self._all_indices, [[v] for v in pose[7:].tolist()], [[0.0]] * len(self._all_indices)
+        )
 
     def _torso_frame(self) -> tuple[np.ndarray, tuple[float, ...]]:
         com_pos, com_orn = self.client.getBasePositionAndOrientation(self.body_id)
@@ -460,9 +464,15 @@ class Nao:
         pos, orn = self.client.multiplyTransforms(com_pos, com_orn, *self._com_to_torso)
         orn = tuple(orn)
         com_rotation = self.client.getMatrixFromQuaternion(com_orn)
-        return TorsoState(com_pos, tuple(pos), orn, self.client.getMatrixFromQuaternion(orn),
-                          self._torso_origin_velocity(v_com, omega, com_rotation), omega,
-                          self.client.getEulerFromQuaternion(orn))
+        return TorsoState(
+            com_pos,
+            tuple(pos),
+            orn,
+            self.client.getMatrixFromQuaternion(orn),
+            self._torso_origin_velocity(v_com, omega, com_rotation),
+            omega,
+            self.client.getEulerFromQuaternion(orn),
+        )
 
     def _torso_origin_velocity(self, v_com, omega, rotation) -> tuple[float, float, float]:
         """Velocity of the torso frame's origin from the CoM's: v + omega x lever. ``rotation``: the CoM
@@ -522,9 +532,9 @@ class Nao:
         self._prev_velocity = velocity
         r00, r01, r02, r10, r11, r12, r20, r21, r22 = state.rotation
         # rotation.T @ (a - g) on floats (world axes into torso axes)
-        return np.array([r00 * a0 + r10 * a1 + r20 * a2,
-                         r01 * a0 + r11 * a1 + r21 * a2,
-                         r02 * a0 + r12 * a1 + r22 * a2])
+        return np.array(
+            [r00 * a0 + r10 * a1 + r20 * a2, r01 * a0 + r11 * a1 + r21 * a2, r02 * a0 + r12 * a1 + r22 * a2]
+        )
 
     def _ground_contacts(self) -> tuple[Any, ...]:
         return self.client.getContactPoints(bodyA=self.body_id, bodyB=self.ground_id)
@@ -559,16 +569,22 @@ class Nao:
         base_velocity = self.client.getBaseVelocity(self.body_id)[0]
         positions = np.array([base_position, *[s[0] for s in states]])
         velocities = np.array([base_velocity, *[s[6] for s in states]])
-        return (exact.weighted_sum(self._masses_kg, positions) / self.total_mass_kg,
-                exact.weighted_sum(self._masses_kg, velocities) / self.total_mass_kg)
+        return (
+            exact.weighted_sum(self._masses_kg, positions) / self.total_mass_kg,
+            exact.weighted_sum(self._masses_kg, velocities) / self.total_mass_kg,
+        )
 
     def sole_rectangle_xy(self, foot: str) -> tuple[float, float, float, float]:
         """(min x, max x, min y, max y) in metres of the ``foot`` link's sole box ('l_foot' or 'r_foot'),
         in the foot's own frame (x forward, y left; the frame of ``in_foot_frame_xy``)."""
         link = self.link_index(foot)
         corners = np.concatenate([c for f, _, c in self._foot_boxes if f == link])
-        return (float(corners[:, 0].min()), float(corners[:, 0].max()),
-                float(corners[:, 1].min()), float(corners[:, 1].max()))
+        return (
+            float(corners[:, 0].min()),
+            float(corners[:, 0].max()),
+            float(corners[:, 1].min()),
+            float(corners[:, 1].max()),
+        )
 
     def in_foot_frame_xy(self, foot: str, point_world: np.ndarray) -> np.ndarray:
         """The ground point ``point_world`` (x, y) in the ``foot``'s frame, seen from above: the foot's
@@ -593,8 +609,9 @@ class Nao:
     def _apply_materials(self, materials: Materials) -> None:
         """No numerical damping on any link; every link meets the ball with the robot's restitution."""
         client = self.client
-        client.changeDynamics(self.body_id, -1, linearDamping=materials.link_damping,
-                              angularDamping=materials.link_damping)
+        client.changeDynamics(
+            self.body_id, -1, linearDamping=materials.link_damping, angularDamping=materials.link_damping
+        )
         restitution = materials.restitution_of(materials.ball_robot_restitution)
         for link in range(-1, client.getNumJoints(self.body_id)):
             client.changeDynamics(self.body_id, link, restitution=restitution)

@@ -45,10 +45,22 @@ class PenaltyScene(OwnsPhysicsWorld):
         self.field = Field(client, materials)
         self.ball = Ball(client, materials)
         self.robots: dict[str, Nao] = {
-            STRIKER: Nao(client, self.field.ground_id, position=(-3.0, 0.0, 0.0), yaw_rad=np.pi,
-                         rgba_accent=TEAM_COLOURS[STRIKER], materials=materials),
-            KEEPER: Nao(client, self.field.ground_id, position=(-4.4, 0.0, 0.0), yaw_rad=0.0,
-                        rgba_accent=TEAM_COLOURS[KEEPER], materials=materials),
+            STRIKER: Nao(
+                client,
+                self.field.ground_id,
+                position=(-3.0, 0.0, 0.0),
+                yaw_rad=np.pi,
+                rgba_accent=TEAM_COLOURS[STRIKER],
+                materials=materials,
+            ),
+            KEEPER: Nao(
+                client,
+                self.field.ground_id,
+                position=(-4.4, 0.0, 0.0),
+                yaw_rad=0.0,
+                rgba_accent=TEAM_COLOURS[KEEPER],
+                materials=materials,
+            ),
         }
         self.robot_ids = {name: robot.body_id for name, robot in self.robots.items()}
         self._snapshot = client.saveState()

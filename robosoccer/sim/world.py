@@ -52,14 +52,18 @@ class OwnsPhysicsWorld:
     def __reduce__(self):
         kwargs = self._init_kwargs()
         if kwargs is None:
-            raise TypeError(f"a {type(self).__name__} owns a PyBullet physics world and cannot be pickled or "
-                            "copied (a copy would share that world): make a new one from the same config instead")
+            raise TypeError(
+                f"a {type(self).__name__} owns a PyBullet physics world and cannot be pickled or "
+                "copied (a copy would share that world): make a new one from the same config instead"
+            )
         return rebuild, (type(self), kwargs)
 
     def _refuse_copy(self, *_args, **_kwargs):
-        raise TypeError(f"a {type(self).__name__} owns a PyBullet physics world and cannot be copied (a copy would "
-                        "share that world): make a new one from the same config instead"
-                        + (", or pickle it for a fresh one" if self._init_kwargs() is not None else ""))
+        raise TypeError(
+            f"a {type(self).__name__} owns a PyBullet physics world and cannot be copied (a copy would "
+            "share that world): make a new one from the same config instead"
+            + (", or pickle it for a fresh one" if self._init_kwargs() is not None else "")
+        )
 
     __copy__ = __deepcopy__ = _refuse_copy
 

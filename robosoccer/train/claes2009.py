@@ -62,8 +62,12 @@ class RunJob:
 
 
 def cells(config: Claes2009Config) -> list[Cell]:
-    return [Cell(*values) for values in itertools.product(
-        config.algorithms, config.selections, config.alphas, config.gammas, config.schedules)]
+    return [
+        Cell(*values)
+        for values in itertools.product(
+            config.algorithms, config.selections, config.alphas, config.gammas, config.schedules
+        )
+    ]
 
 
 def run_seed(config: Claes2009Config, run: int) -> int:
@@ -73,13 +77,22 @@ def run_seed(config: Claes2009Config, run: int) -> int:
 def plan(config: Claes2009Config, out: Path) -> list[RunJob]:
     jobs = []
     for cell in cells(config):
-        learner = {**config.learner.model_dump(mode="json"), "algorithm": cell.algorithm,
-                   "selection": cell.selection, "alpha": cell.alpha, "gamma": cell.gamma,
-                   "alpha_schedule": cell.schedule}
+        learner = {
+            **config.learner.model_dump(mode="json"),
+            "algorithm": cell.algorithm,
+            "selection": cell.selection,
+            "alpha": cell.alpha,
+            "gamma": cell.gamma,
+            "alpha_schedule": cell.schedule,
+        }
         for run in range(config.runs):
-            train = {"episodes": config.episodes, "seed": run_seed(config, run),
-                     "checkpoint_every": config.checkpoint_every, "env": config.env.model_dump(mode="json"),
-                     "learner": learner}
+            train = {
+                "episodes": config.episodes,
+                "seed": run_seed(config, run),
+                "checkpoint_every": config.checkpoint_every,
+                "env": config.env.model_dump(mode="json"),
+                "learner": learner,
+            }
             jobs.append(RunJob(cell, run, out / "cells" / cell.name / f"run_{run}", train))
     return jobs
 
@@ -102,14 +115,21 @@ def run_jobs(jobs: list[RunJob], workers: int, progress: bool) -> int:
     from tqdm import tqdm
 
     pending = [job for job in jobs if not _done(job)]
-    bar = tqdm(total=len(jobs), initial=len(jobs) - len(pending), desc="claes2009", unit="run",
-               disable=not progress, dynamic_ncols=True)
+    bar = tqdm(
+        total=len(jobs),
+        initial=len(jobs) - len(pending),
+        desc="claes2009",
+        unit="run",
+        disable=not progress,
+        dynamic_ncols=True,
+    )
     try:
         if workers == 1:
             for job in pending:
                 bar.set_postfix_str(run_job(job))
                 bar.update(1)
             return len(pending)
+
         def done(_job: RunJob, name: str) -> None:
             bar.set_postfix_str(name)
             bar.update(1)
@@ -151,7 +171,10 @@ def summarise_cell(config: Claes2009Config, jobs: list[RunJob]) -> dict[str, Any
     mean, low, high = mean_interval(run_means, confidence=config.confidence)
     outcomes = [r["outcome"] for _, rows in runs for r in rows[warmup:]]
     return {
-        "warmup": warmup, "run_means": [float(v) for v in run_means], "mean": mean, "interval": [low, high],
+        "warmup": warmup,
+        "run_means": [float(v) for v in run_means],
+        "mean": mean,
+        "interval": [low, high],
         "smoothed_mean_curve": [float(v) for v in smoothed],
         "goal_rate_after_warmup": outcomes.count("goal") / max(1, len(outcomes)),
         "fall_rate_after_warmup": outcomes.count("fallen") / max(1, len(outcomes)),
@@ -163,13 +186,20 @@ def summarise(config: Claes2009Config, out: Path, jobs: list[RunJob]) -> dict[st
     by_cell: dict[str, list[RunJob]] = {}
     for job in jobs:
         by_cell.setdefault(job.cell.name, []).append(job)
-    return {name: {"cell": cell_jobs[0].cell.__dict__, **summarise_cell(config, cell_jobs)}
-            for name, cell_jobs in by_cell.items()}
+    return {
+        name: {"cell": cell_jobs[0].cell.__dict__, **summarise_cell(config, cell_jobs)}
+        for name, cell_jobs in by_cell.items()
+    }
 
 
 @one_run_at_a_time
-def run_experiment(config: Claes2009Config, out: str | Path, workers: int = 1, progress: bool = True,
-                   command: str = "robosoccer experiment claes2009") -> Path:
+def run_experiment(
+    config: Claes2009Config,
+    out: str | Path,
+    workers: int = 1,
+    progress: bool = True,
+    command: str = "robosoccer experiment claes2009",
+) -> Path:
     """Run (or resume) the grid in ``out`` and write the report; returns the report's path."""
     from robosoccer.train.claes2009_report import write_report
 
@@ -177,8 +207,9 @@ def run_experiment(config: Claes2009Config, out: str | Path, workers: int = 1, p
     jobs = plan(config, out)
     started = time.perf_counter()
     ran = run_jobs(jobs, workers, progress)
-    timings = record_timing(out, {"workers": workers, "runs": ran, "wall_s": round(time.perf_counter() - started, 1)}
-                            if ran else None)
+    timings = record_timing(
+        out, {"workers": workers, "runs": ran, "wall_s": round(time.perf_counter() - started, 1)} if ran else None
+    )
     summary = summarise(config, out, jobs)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())
     return write_report(config, out, summary, timings, command)

@@ -16,9 +16,16 @@ from robosoccer.train.runs import made_at
 SELECTION_LABEL = {"epsilon_soft": "ε-soft", "epsilon_greedy": "ε-greedy", "softmax": "softmax"}
 ALGORITHM_LABEL = {"q_learning": "Q-Learning", "sarsa": "SARSA"}
 # The paper's figure for each (algorithm, alpha, gamma).
-FIGURE_NUMBER = {("sarsa", 0.9, 0.9): 3, ("q_learning", 0.9, 0.9): 4, ("sarsa", 0.9, 0.5): 5,
-                 ("q_learning", 0.9, 0.5): 6, ("sarsa", 0.5, 0.9): 7, ("q_learning", 0.5, 0.9): 8,
-                 ("sarsa", 0.5, 0.5): 9, ("q_learning", 0.5, 0.5): 10}
+FIGURE_NUMBER = {
+    ("sarsa", 0.9, 0.9): 3,
+    ("q_learning", 0.9, 0.9): 4,
+    ("sarsa", 0.9, 0.5): 5,
+    ("q_learning", 0.9, 0.5): 6,
+    ("sarsa", 0.5, 0.9): 7,
+    ("q_learning", 0.5, 0.9): 8,
+    ("sarsa", 0.5, 0.5): 9,
+    ("q_learning", 0.5, 0.5): 10,
+}
 COLOURS = {"epsilon_soft": "tab:blue", "epsilon_greedy": "tab:orange", "softmax": "tab:green"}
 
 
@@ -47,12 +54,20 @@ def figures(config: Claes2009Config, summary: dict[str, Any], out: Path) -> list
                         entry = index[(algorithm, selection, alpha, gamma, schedule)]
                         curve = entry["smoothed_mean_curve"]
                         style = "-" if schedule == "constant" else "--"
-                        axis.plot(np.arange(1, len(curve) + 1), curve, style, color=COLOURS[selection],
-                                  label=f"{SELECTION_LABEL[selection]}, α {schedule}")
+                        axis.plot(
+                            np.arange(1, len(curve) + 1),
+                            curve,
+                            style,
+                            color=COLOURS[selection],
+                            label=f"{SELECTION_LABEL[selection]}, α {schedule}",
+                        )
                         axis.axvline(entry["warmup"] + 1, color=COLOURS[selection], ls=style, lw=0.6, alpha=0.4)
                 title = f"{ALGORITHM_LABEL[algorithm]}, α = {alpha:g}, γ = {gamma:g}"
-                axis.set(xlabel="episode", title=(f"Figure {number}: " if number else "") + title,
-                         ylabel=f"reward, mean of {config.runs} runs, moving average {config.moving_average}")
+                axis.set(
+                    xlabel="episode",
+                    title=(f"Figure {number}: " if number else "") + title,
+                    ylabel=f"reward, mean of {config.runs} runs, moving average {config.moving_average}",
+                )
                 axis.grid(alpha=0.3)
                 axis.legend(fontsize=8, ncol=2)
                 made.append((title, save_figure(fig, out / name)))
@@ -74,8 +89,10 @@ def table_1(config: Claes2009Config, summary: dict[str, Any]) -> str:
             for algorithm in config.algorithms:
                 for selection in config.selections:
                     cells = {s: index.get((algorithm, selection, alpha, gamma, s)) for s in ("decreasing", "constant")}
-                    lines.append(f"| {ALGORITHM_LABEL[algorithm]} | {SELECTION_LABEL[selection]} | {alpha:g} | "
-                                 f"{gamma:g} | {_interval(cells['decreasing'])} | {_interval(cells['constant'])} |")
+                    lines.append(
+                        f"| {ALGORITHM_LABEL[algorithm]} | {SELECTION_LABEL[selection]} | {alpha:g} | "
+                        f"{gamma:g} | {_interval(cells['decreasing'])} | {_interval(cells['constant'])} |"
+                    )
     return "\n".join(lines)
 
 
@@ -110,20 +127,26 @@ def findings(summary: dict[str, Any]) -> list[str]:
             lines.append(f"- **{claim}**: not tested by this grid (no pair of cells differing only in {field}).")
             continue
         verdict = "holds" if higher > pairs / 2 else "does not hold"
-        lines.append(f"- **{claim}**: {verdict} here: {label} has the higher mean reward in {higher} of {pairs} "
-                     f"matched pairs of cells ({separated} of them with its 90% interval wholly above the other's).")
+        lines.append(
+            f"- **{claim}**: {verdict} here: {label} has the higher mean reward in {higher} of {pairs} "
+            f"matched pairs of cells ({separated} of them with its 90% interval wholly above the other's)."
+        )
     best = max(summary.values(), key=lambda e: e["mean"])
     cell = best["cell"]
     setting = (cell["selection"], cell["alpha"], cell["schedule"], cell["gamma"])
     is_paper_best = setting == ("softmax", 0.9, "constant", 0.9)
-    best_name = (f"{ALGORITHM_LABEL[cell['algorithm']]}, {SELECTION_LABEL[cell['selection']]}, α {cell['alpha']:g} "
-                 f"{cell['schedule']}, γ {cell['gamma']:g}")
+    best_name = (
+        f"{ALGORITHM_LABEL[cell['algorithm']]}, {SELECTION_LABEL[cell['selection']]}, α {cell['alpha']:g} "
+        f"{cell['schedule']}, γ {cell['gamma']:g}"
+    )
     verdict = "holds" if is_paper_best else "does not hold"
     suffix = ""
     if is_paper_best and cell["algorithm"] != "q_learning":
         suffix = " (with SARSA, where the paper's best was Q-learning)"
-    lines.append(f"- **softmax with α 0.9 constant and γ 0.9 best**: {verdict} here{suffix}: the best cell is "
-                 f"{best_name}, mean reward {best['mean']:.1f} {_interval(best)}.")
+    lines.append(
+        f"- **softmax with α 0.9 constant and γ 0.9 best**: {verdict} here{suffix}: the best cell is "
+        f"{best_name}, mean reward {best['mean']:.1f} {_interval(best)}."
+    )
     return lines
 
 
@@ -139,17 +162,26 @@ def _identical_note(summary: dict[str, Any]) -> list[str]:
     groups = identical_cells(summary)
     if not groups:
         return []
-    lines = ["## Cells that learned exactly alike", "",
-             "These cells' runs earned the same rewards episode for episode, so they made the same choices: "
-             "their settings differ only where the values no longer steer the choice. With a decreasing "
-             "α = α0^visits a state's learning rate is below 0.001 after 10 visits (α0 = 0.5), so the order of "
-             "its action values freezes early and γ or the update rule stop mattering.", ""]
+    lines = [
+        "## Cells that learned exactly alike",
+        "",
+        "These cells' runs earned the same rewards episode for episode, so they made the same choices: "
+        "their settings differ only where the values no longer steer the choice. With a decreasing "
+        "α = α0^visits a state's learning rate is below 0.001 after 10 visits (α0 = 0.5), so the order of "
+        "its action values freezes early and γ or the update rule stop mattering.",
+        "",
+    ]
     lines += [f"- {', '.join(names)}" for names in groups]
     return lines + [""]
 
 
-def markdown(config: Claes2009Config, summary: dict[str, Any], timings: list[dict[str, Any]],
-             figure_list: list[tuple[str, Path]], command: str) -> str:
+def markdown(
+    config: Claes2009Config,
+    summary: dict[str, Any],
+    timings: list[dict[str, Any]],
+    figure_list: list[tuple[str, Path]],
+    command: str,
+) -> str:
     best = sorted(summary.items(), key=lambda kv: kv[1]["mean"], reverse=True)
     env = config.env
     total_runs = len(summary) * config.runs
@@ -162,8 +194,9 @@ def markdown(config: Claes2009Config, summary: dict[str, Any], timings: list[dic
         f"{env.learner_steps} decisions at {env.decision_hz} Hz after the first {env.balance_keyframes} keyframes of "
         "kick_left).",
         "",
-        "Wall time: " + "; ".join(f"{t['runs']} runs with {t['workers']} worker(s) in {t['wall_s'] / 60:.1f} min"
-                                 for t in timings) + f" ({total_runs} runs in the grid).",
+        "Wall time: "
+        + "; ".join(f"{t['runs']} runs with {t['workers']} worker(s) in {t['wall_s'] / 60:.1f} min" for t in timings)
+        + f" ({total_runs} runs in the grid).",
         "",
         "## Analysis",
         "",
@@ -188,8 +221,11 @@ def markdown(config: Claes2009Config, summary: dict[str, Any], timings: list[dic
         "| cell | mean reward | interval | warm-up (episodes) | goals after warm-up | falls after warm-up | "
         "mean ball distance (m) |",
         "|---|---|---|---|---|---|---|",
-        *(f"| {name} | {e['mean']:.1f} | {_interval(e)} | {e['warmup']} | {e['goal_rate_after_warmup']:.1%} | "
-          f"{e['fall_rate_after_warmup']:.1%} | {e['mean_ball_distance_m']:.2f} |" for name, e in best[:8]),
+        *(
+            f"| {name} | {e['mean']:.1f} | {_interval(e)} | {e['warmup']} | {e['goal_rate_after_warmup']:.1%} | "
+            f"{e['fall_rate_after_warmup']:.1%} | {e['mean_ball_distance_m']:.2f} |"
+            for name, e in best[:8]
+        ),
         "",
         "## Learning curves (the paper's Figures 3-10)",
         "",
@@ -208,8 +244,9 @@ def markdown(config: Claes2009Config, summary: dict[str, Any], timings: list[dic
     return "\n".join(lines)
 
 
-def write_report(config: Claes2009Config, out: Path, summary: dict[str, Any], timings: list[dict[str, Any]],
-                 command: str) -> Path:
+def write_report(
+    config: Claes2009Config, out: Path, summary: dict[str, Any], timings: list[dict[str, Any]], command: str
+) -> Path:
     from robosoccer.agents.policy_files import write_atomically
 
     figure_list = figures(config, summary, out)

@@ -41,9 +41,16 @@ class ShotResult:
         return self.outcome == GOAL
 
     def row(self) -> dict[str, Any]:
-        return {"shot": self.index, "outcome": self.outcome, "reward": self.reward, "decisions": self.decisions,
-                "time_s": round(self.time_s, 4), "keeper_fallen": self.keeper_fallen, "on_target": self.on_target,
-                **asdict(self.shot)}
+        return {
+            "shot": self.index,
+            "outcome": self.outcome,
+            "reward": self.reward,
+            "decisions": self.decisions,
+            "time_s": round(self.time_s, 4),
+            "keeper_fallen": self.keeper_fallen,
+            "on_target": self.on_target,
+            **asdict(self.shot),
+        }
 
 
 def play_shot(env: PenaltyEnv, keeper, shot: Shot, index: int, seed: int) -> ShotResult:
@@ -62,5 +69,13 @@ def play_shot(env: PenaltyEnv, keeper, shot: Shot, index: int, seed: int) -> Sho
     if hasattr(keeper, "end_episode"):
         keeper.end_episode(reward)
     last = infos[KEEPER]
-    return ShotResult(index, last["outcome"], float(reward), decisions, float(last["time_s"]), bool(last["fallen"]),
-                      shot.on_target, shot)
+    return ShotResult(
+        index,
+        last["outcome"],
+        float(reward),
+        decisions,
+        float(last["time_s"]),
+        bool(last["fallen"]),
+        shot.on_target,
+        shot,
+    )

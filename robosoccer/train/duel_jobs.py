@@ -46,8 +46,13 @@ class DuelJob:
 def learner_spec(kind: str, path: str | Path, learning: bool = False, **extra: Any) -> dict[str, Any]:
     """A learner's policy file (and its card) as a spec."""
     path = Path(path)
-    return {"learner": kind, "weights": path.read_bytes(), "card": card_path(path).read_bytes(),
-            "learning": learning, **extra}
+    return {
+        "learner": kind,
+        "weights": path.read_bytes(),
+        "card": card_path(path).read_bytes(),
+        "learning": learning,
+        **extra,
+    }
 
 
 def _load_learner(spec: dict[str, Any]):
@@ -101,6 +106,7 @@ def run_duel_job(job: DuelJob) -> dict[str, Any]:
         "goal": result.outcome == GOAL,
         "cycles": result.cycles,
         "rewards": rewards,
-        "updates": {role: getattr(policy, "recorded", None) for role, policy in
-                    (("striker", striker), ("keeper", keeper))},
+        "updates": {
+            role: getattr(policy, "recorded", None) for role, policy in (("striker", striker), ("keeper", keeper))
+        },
     }

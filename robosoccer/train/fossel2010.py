@@ -38,8 +38,14 @@ KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
 
 def _seeds(seed: int) -> dict[str, int]:
     """Every stream of the experiment, named (they go into the report)."""
-    return {"compare_shots": seed + 1, "train_shots": seed + 2, "eval_shots": seed + 3, "learners": seed,
-            "eval_envs": seed + 4, "validation_shots": seed + 5}
+    return {
+        "compare_shots": seed + 1,
+        "train_shots": seed + 2,
+        "eval_shots": seed + 3,
+        "learners": seed,
+        "eval_envs": seed + 4,
+        "validation_shots": seed + 5,
+    }
 
 
 @dataclass(frozen=True)
@@ -50,17 +56,35 @@ class Job:
     units: int = 1  # shots, for the progress bar
 
 
-def _train_config(config: Fossel2010Config, agent: str, perception: str, episodes: int, selection: str,
-                  shot_seed: int, validation_shots: int, learner_seed: int | None = None) -> dict[str, Any]:
+def _train_config(
+    config: Fossel2010Config,
+    agent: str,
+    perception: str,
+    episodes: int,
+    selection: str,
+    shot_seed: int,
+    validation_shots: int,
+    learner_seed: int | None = None,
+) -> dict[str, Any]:
     env = config.env.model_dump(mode="json")
     env["perception"]["mode"] = perception
     q = {**config.q.model_dump(mode="json"), "selection": selection}
     seeds = _seeds(config.seed)
     learner_seed = seeds["learners"] if learner_seed is None else learner_seed
-    return {"agent": agent, "episodes": episodes, "seed": learner_seed, "shot_seed": shot_seed,
-            "checkpoint_every": 50, "validation_shots": validation_shots, "validation_every": config.validation_every,
-            "validation_shot_seed": seeds["validation_shots"], "max_cycles": config.max_cycles, "env": env, "q": q,
-            "dqn": config.dqn.model_dump(mode="json")}
+    return {
+        "agent": agent,
+        "episodes": episodes,
+        "seed": learner_seed,
+        "shot_seed": shot_seed,
+        "checkpoint_every": 50,
+        "validation_shots": validation_shots,
+        "validation_every": config.validation_every,
+        "validation_shot_seed": seeds["validation_shots"],
+        "max_cycles": config.max_cycles,
+        "env": env,
+        "q": q,
+        "dqn": config.dqn.model_dump(mode="json"),
+    }
 
 
 def plan(config: Fossel2010Config, out: Path) -> tuple[list[Job], dict[str, list[Job]]]:
@@ -70,16 +94,25 @@ def plan(config: Fossel2010Config, out: Path) -> tuple[list[Job], dict[str, list
     trainings = []
     for run in range(config.compare_runs):  # both selections face the same shots in a run
         for selection in ("epsilon_greedy", "softmax"):
-            payload = _train_config(config, "keeper_q", "truth", config.compare_shots, selection,
-                                    seeds["compare_shots"] + 1000 * run, 0, seeds["learners"] + 1000 * run)
+            payload = _train_config(
+                config,
+                "keeper_q",
+                "truth",
+                config.compare_shots,
+                selection,
+                seeds["compare_shots"] + 1000 * run,
+                0,
+                seeds["learners"] + 1000 * run,
+            )
             name = f"a_{selection}_{run}"
             trainings.append(Job("train", name, {"config": payload, "dir": str(out / name)}, config.compare_shots))
     evaluations: dict[str, list[Job]] = {"": []}
     for perception in config.perceptions:
         for agent, episodes in (("keeper_q", config.train_episodes), ("keeper_dqn", config.dqn_episodes)):
             name = f"b_{perception}_{agent}"
-            payload = _train_config(config, agent, perception, episodes, "softmax", seeds["train_shots"],
-                                    config.validation_shots)
+            payload = _train_config(
+                config, agent, perception, episodes, "softmax", seeds["train_shots"], config.validation_shots
+            )
             units = episodes + config.validation_shots * -(-episodes // config.validation_every)
             trainings.append(Job("train", name, {"config": payload, "dir": str(out / name)}, units))
             evaluations[name] = []
@@ -89,10 +122,18 @@ def plan(config: Fossel2010Config, out: Path) -> tuple[list[Job], dict[str, list
                 count = min(config.eval_chunk, config.eval_shots - first)
                 env = config.env.model_dump(mode="json")
                 env["perception"]["mode"] = perception
-                payload = {"agent": agent, "training_dir": str(out / needs) if needs else None,
-                           "rules": config.rules.model_dump(mode="json"), "env": env, "max_cycles": config.max_cycles,
-                           "shot_seed": seeds["eval_shots"], "env_seed": seeds["eval_envs"], "first": first,
-                           "count": count, "file": str(out / "eval" / f"{perception}_{agent}_{first:05d}.json")}
+                payload = {
+                    "agent": agent,
+                    "training_dir": str(out / needs) if needs else None,
+                    "rules": config.rules.model_dump(mode="json"),
+                    "env": env,
+                    "max_cycles": config.max_cycles,
+                    "shot_seed": seeds["eval_shots"],
+                    "env_seed": seeds["eval_envs"],
+                    "first": first,
+                    "count": count,
+                    "file": str(out / "eval" / f"{perception}_{agent}_{first:05d}.json"),
+                }
                 evaluations[needs].append(Job("evaluate", f"eval_{perception}_{agent}_{first}", payload, count))
     return trainings, evaluations
 
@@ -169,6 +210,7 @@ def run_jobs(trainings: list[Job], evaluations: dict[str, list[Job]], workers: i
                 bar.update(job.units)
                 queue += waiting.pop(job.name, [])
             return total
+
         def done(job: Job, _result) -> list[Job]:
             bar.update(job.units)
             bar.set_postfix_str(job.name)
@@ -200,9 +242,12 @@ def summarise(config: Fossel2010Config, out: Path) -> dict[str, Any]:
         runs = [_read_csv(out / f"a_{selection}_{run}" / "episodes.csv") for run in range(config.compare_runs)]
         goals = [[int(r["goals_so_far"]) for r in rows] for rows in runs]
         cumulated = [[float(r["cumulated_q"]) for r in rows] for rows in runs]
-        compare[selection] = {"goals_runs": goals, "cumulated_q_runs": cumulated,
-                              "goals": [float(v) for v in np.mean(goals, axis=0)],
-                              "cumulated_q": [float(v) for v in np.mean(cumulated, axis=0)]}
+        compare[selection] = {
+            "goals_runs": goals,
+            "cumulated_q_runs": cumulated,
+            "goals": [float(v) for v in np.mean(goals, axis=0)],
+            "cumulated_q": [float(v) for v in np.mean(cumulated, axis=0)],
+        }
     evaluation: dict[str, dict[str, Any]] = {}
     for perception in config.perceptions:
         evaluation[perception] = {}
@@ -211,16 +256,24 @@ def summarise(config: Fossel2010Config, out: Path) -> dict[str, Any]:
             on_target = [r for r in rows if r["on_target"]]
             kept = sum(r["outcome"] != "goal" for r in on_target)
             low, high = wilson_interval(kept, len(on_target))
-            entry = {"shots": len(rows), "goals": sum(r["outcome"] == "goal" for r in rows),
-                     "on_target": len(on_target), "on_target_kept_out": kept,
-                     "save_rate": kept / len(on_target) if on_target else 0.0, "ci95": [low, high],
-                     "outcomes": dict(Counter(r["outcome"] for r in rows))}
+            entry = {
+                "shots": len(rows),
+                "goals": sum(r["outcome"] == "goal" for r in rows),
+                "on_target": len(on_target),
+                "on_target_kept_out": kept,
+                "save_rate": kept / len(on_target) if on_target else 0.0,
+                "ci95": [low, high],
+                "outcomes": dict(Counter(r["outcome"] for r in rows)),
+            }
             if agent != "keeper_rules":
                 rules_goal = {r["shot"]: r["outcome"] == "goal" for r in by_agent["keeper_rules"] if r["on_target"]}
                 only_learner = sum(1 for r in on_target if r["outcome"] != "goal" and rules_goal.get(r["shot"]))
                 only_rules = sum(1 for r in on_target if r["outcome"] == "goal" and rules_goal.get(r["shot"]) is False)
-                entry["vs_rules"] = {"only_this_saves": only_learner, "only_rules_saves": only_rules,
-                                     "mcnemar_p": mcnemar_exact_p(only_learner, only_rules)}
+                entry["vs_rules"] = {
+                    "only_this_saves": only_learner,
+                    "only_rules_saves": only_rules,
+                    "mcnemar_p": mcnemar_exact_p(only_learner, only_rules),
+                }
             evaluation[perception][agent] = entry
     training = {}
     for perception in config.perceptions:
@@ -228,15 +281,24 @@ def summarise(config: Fossel2010Config, out: Path) -> dict[str, Any]:
             name = f"b_{perception}_{agent}"
             rows = _read_csv(out / name / "episodes.csv")
             progress = json.loads((out / name / "progress.json").read_text())
-            training[name] = {"episodes": len(rows), "goals": int(rows[-1]["goals_so_far"]) if rows else 0,
-                              "best_validation": progress["best_validation"], "best_episode": progress["best_episode"],
-                              "validations": progress["validations"]}
+            training[name] = {
+                "episodes": len(rows),
+                "goals": int(rows[-1]["goals_so_far"]) if rows else 0,
+                "best_validation": progress["best_validation"],
+                "best_episode": progress["best_episode"],
+                "validations": progress["validations"],
+            }
     return {"compare": compare, "evaluation": evaluation, "training": training, "seeds": _seeds(config.seed)}
 
 
 @one_run_at_a_time
-def run_fossel2010(config: Fossel2010Config, out: str | Path, workers: int = 1, progress: bool = True,
-                   command: str = "robosoccer experiment fossel2010") -> Path:
+def run_fossel2010(
+    config: Fossel2010Config,
+    out: str | Path,
+    workers: int = 1,
+    progress: bool = True,
+    command: str = "robosoccer experiment fossel2010",
+) -> Path:
     """Run (or resume) the experiment into ``out``; returns the report's path."""
     from robosoccer.train.fossel2010_report import figures, markdown
 
@@ -244,8 +306,9 @@ def run_fossel2010(config: Fossel2010Config, out: str | Path, workers: int = 1, 
     started = time.monotonic()
     trainings, evaluations = plan(config, out)
     shots = run_jobs(trainings, evaluations, workers, progress)
-    timings = record_timing(out, {"workers": workers, "shots": shots, "wall_s": round(time.monotonic() - started, 1)}
-                            if shots else None)
+    timings = record_timing(
+        out, {"workers": workers, "shots": shots, "wall_s": round(time.monotonic() - started, 1)} if shots else None
+    )
     summary = summarise(config, out)
     figures(summary, out)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())

@@ -29,8 +29,23 @@ from robosoccer.rules.shots import draw_shot, shot_rng
 from robosoccer.train.drill import ShotResult, play_shot
 from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
 
-CSV_FIELDS = ("episode", "outcome", "reward", "conceded", "goals_so_far", "decisions", "time_s", "keeper_fallen",
-              "on_target", "start_x_m", "start_y_m", "target_y_m", "speed_mps", "cumulated_q", "epsilon")
+CSV_FIELDS = (
+    "episode",
+    "outcome",
+    "reward",
+    "conceded",
+    "goals_so_far",
+    "decisions",
+    "time_s",
+    "keeper_fallen",
+    "on_target",
+    "start_x_m",
+    "start_y_m",
+    "target_y_m",
+    "speed_mps",
+    "cumulated_q",
+    "epsilon",
+)
 POLICY_SUFFIX = {"keeper_q": ".npz", "keeper_dqn": ".safetensors"}
 
 
@@ -74,8 +89,13 @@ class Record:
 
 
 def _card(config: KeeperTrainConfig, record: Record, episodes: int) -> dict:
-    return {"training": config.model_dump(mode="json"), "seed": config.seed, "episodes": episodes,
-            "goals_conceded_in_training": record.goals, "validation_save_rate": record.best_validation}
+    return {
+        "training": config.model_dump(mode="json"),
+        "seed": config.seed,
+        "episodes": episodes,
+        "goals_conceded_in_training": record.goals,
+        "validation_save_rate": record.best_validation,
+    }
 
 
 def _checkpoint(learner, run_dir: Path, config: KeeperTrainConfig, record: Record) -> None:
@@ -92,8 +112,16 @@ def _validate(learner, env: PenaltyEnv, config: KeeperTrainConfig, record: Recor
     """Greedy play on the validation shots; the best so far becomes the policy."""
     learner.learning = False
     try:
-        results = [play_shot(env, learner, draw_shot(shot_rng(config.validation_shot_seed, i), config.env.shots),
-                             i, config.validation_shot_seed) for i in range(config.validation_shots)]
+        results = [
+            play_shot(
+                env,
+                learner,
+                draw_shot(shot_rng(config.validation_shot_seed, i), config.env.shots),
+                i,
+                config.validation_shot_seed,
+            )
+            for i in range(config.validation_shots)
+        ]
     finally:
         learner.learning = True
     on_target = [r for r in results if r.on_target]
@@ -157,8 +185,14 @@ def train_keeper(
         writer.writeheader()
         writer.writerows(rows)
         handle.flush()
-        bar = tqdm(total=config.episodes, initial=done, desc=f"train {config.agent}", unit="shot",
-                   disable=not progress, dynamic_ncols=True)
+        bar = tqdm(
+            total=config.episodes,
+            initial=done,
+            desc=f"train {config.agent}",
+            unit="shot",
+            disable=not progress,
+            dynamic_ncols=True,
+        )
         episode = done
         try:
             with stop_on_sigint() as stop:
@@ -170,19 +204,25 @@ def train_keeper(
                     episode += 1
                     row = result.row()
                     cumulated = learner.cumulated_q() if isinstance(learner, QKeeper) else ""
-                    writer.writerow({
-                        **{k: row[k] for k in CSV_FIELDS if k in row},
-                        "episode": episode, "conceded": int(result.conceded), "goals_so_far": goals,
-                        "cumulated_q": cumulated, "epsilon": "" if epsilon is None else round(epsilon, 4),
-                    })
+                    writer.writerow(
+                        {
+                            **{k: row[k] for k in CSV_FIELDS if k in row},
+                            "episode": episode,
+                            "conceded": int(result.conceded),
+                            "goals_so_far": goals,
+                            "cumulated_q": cumulated,
+                            "epsilon": "" if epsilon is None else round(epsilon, 4),
+                        }
+                    )
                     handle.flush()
                     if on_episode is not None:
                         on_episode(result)
                     bar.update(1)
                     bar.set_postfix(goals=goals, rate=f"{goals / episode:.2f}")
                     record.episodes_done, record.goals = episode, goals
-                    if config.validation_shots and (episode % config.validation_every == 0
-                                                    or episode == config.episodes):
+                    if config.validation_shots and (
+                        episode % config.validation_every == 0 or episode == config.episodes
+                    ):
                         _validate(learner, env, config, record, run_dir)
                         _write_validation_csv(run_dir, record)
                     if episode % config.checkpoint_every == 0 or episode == config.episodes:

@@ -40,8 +40,20 @@ from robosoccer.learning.qtable import QTable, QTableError
 from robosoccer.train.drill import episode_seed
 from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
 
-CSV_FIELDS = ("episode", "reward", "steps", "outcome", "ball_top_speed_mps", "ball_distance_m", "straightness",
-              *(f"reward_{term}" for term in TERMS), "epsilon", "goals_so_far", "falls_so_far", "states")
+CSV_FIELDS = (
+    "episode",
+    "reward",
+    "steps",
+    "outcome",
+    "ball_top_speed_mps",
+    "ball_distance_m",
+    "straightness",
+    *(f"reward_{term}" for term in TERMS),
+    "epsilon",
+    "goals_so_far",
+    "falls_so_far",
+    "states",
+)
 VALIDATION_FIELDS = ("episode", "mean_reward", "goal_rate", "fall_rate", "mean_ball_distance_m")
 POLICY_NAME = "kick_q.npz"
 
@@ -74,7 +86,9 @@ def _checkpoint_path(run_dir: Path) -> Path:
 def _card(config: KickTrainConfig, record: KickRecord, rows: list[dict]) -> dict[str, Any]:
     recent = rows[-50:]
     return {
-        "training": config.model_dump(mode="json"), "seed": config.seed, "episodes": record.episodes_done,
+        "training": config.model_dump(mode="json"),
+        "seed": config.seed,
+        "episodes": record.episodes_done,
         "mean_reward_last_50": float(np.mean([float(r["reward"]) for r in recent])) if recent else None,
         "goal_rate_last_50": float(np.mean([r["outcome"] == "goal" for r in recent])) if recent else None,
     }
@@ -104,17 +118,28 @@ def _resume(run_dir: Path, config: KickTrainConfig) -> tuple[KickLearner, KickRe
 
 def validate_greedy(learner: KickLearner, env: KickEnv, config: KickTrainConfig, episode: int) -> dict[str, float]:
     """Replay the table greedily ``validation_episodes`` times; the figures of those replays."""
-    replays = [learner.run_episode(env, np.random.default_rng([config.validation_seed, j]), episode, learn=False,
-                                   seed=episode_seed(config.validation_seed, j))
-               for j in range(config.validation_episodes)]
-    return {"episode": episode, "mean_reward": float(np.mean([r.reward for r in replays])),
-            "goal_rate": float(np.mean([r.outcome == "goal" for r in replays])),
-            "fall_rate": float(np.mean([r.outcome == "fallen" for r in replays])),
-            "mean_ball_distance_m": float(np.mean([r.ball_distance_m for r in replays]))}
+    replays = [
+        learner.run_episode(
+            env,
+            np.random.default_rng([config.validation_seed, j]),
+            episode,
+            learn=False,
+            seed=episode_seed(config.validation_seed, j),
+        )
+        for j in range(config.validation_episodes)
+    ]
+    return {
+        "episode": episode,
+        "mean_reward": float(np.mean([r.reward for r in replays])),
+        "goal_rate": float(np.mean([r.outcome == "goal" for r in replays])),
+        "fall_rate": float(np.mean([r.outcome == "fallen" for r in replays])),
+        "mean_ball_distance_m": float(np.mean([r.ball_distance_m for r in replays])),
+    }
 
 
-def _checkpoint(learner: KickLearner, run_dir: Path, config: KickTrainConfig, record: KickRecord,
-                rows: list[dict]) -> None:
+def _checkpoint(
+    learner: KickLearner, run_dir: Path, config: KickTrainConfig, record: KickRecord, rows: list[dict]
+) -> None:
     card = _card(config, record, rows)
     learner.save(_checkpoint_path(run_dir), **card)
     if not config.validation_episodes:
@@ -123,15 +148,17 @@ def _checkpoint(learner: KickLearner, run_dir: Path, config: KickTrainConfig, re
     write_atomically(run_dir / "progress.json", (json.dumps(progress, indent=2) + "\n").encode())
 
 
-def _validate(learner: KickLearner, env: KickEnv, config: KickTrainConfig, record: KickRecord, run_dir: Path,
-              rows: list[dict]) -> None:
+def _validate(
+    learner: KickLearner, env: KickEnv, config: KickTrainConfig, record: KickRecord, run_dir: Path, rows: list[dict]
+) -> None:
     result = validate_greedy(learner, env, config, record.episodes_done)
     record.validations.append(result)
     if record.best is None or result["mean_reward"] > record.best["mean_reward"]:
         record.best = result
         learner.save(run_dir / POLICY_NAME, **_card(config, record, rows), validation=result)
-    lines = [",".join(VALIDATION_FIELDS)] + [",".join(f"{v[k]:.4f}" if k != "episode" else str(v[k])
-                                                      for k in VALIDATION_FIELDS) for v in record.validations]
+    lines = [",".join(VALIDATION_FIELDS)] + [
+        ",".join(f"{v[k]:.4f}" if k != "episode" else str(v[k]) for k in VALIDATION_FIELDS) for v in record.validations
+    ]
     write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
 
 
@@ -161,18 +188,33 @@ def train_kick(
         writer.writeheader()
         writer.writerows(rows)
         handle.flush()
-        bar = tqdm(total=config.episodes, initial=episode, desc="train kick_q", unit="episode",
-                   disable=not progress, dynamic_ncols=True)
+        bar = tqdm(
+            total=config.episodes,
+            initial=episode,
+            desc="train kick_q",
+            unit="episode",
+            disable=not progress,
+            dynamic_ncols=True,
+        )
         try:
             with stop_on_sigint() as stop:
                 while episode < config.episodes and not stop.requested:
-                    result = learner.run_episode(env, np.random.default_rng([config.seed, episode]), episode,
-                                                 seed=episode_seed(config.seed, episode))
+                    result = learner.run_episode(
+                        env,
+                        np.random.default_rng([config.seed, episode]),
+                        episode,
+                        seed=episode_seed(config.seed, episode),
+                    )
                     episode += 1
                     goals += result.outcome == "goal"
                     falls += result.outcome == "fallen"
-                    row = {**result.row(), "episode": episode, "goals_so_far": goals, "falls_so_far": falls,
-                           "states": len(learner.table)}
+                    row = {
+                        **result.row(),
+                        "episode": episode,
+                        "goals_so_far": goals,
+                        "falls_so_far": falls,
+                        "states": len(learner.table),
+                    }
                     writer.writerow(row)
                     handle.flush()
                     rows.append(row)
@@ -181,8 +223,9 @@ def train_kick(
                     bar.update(1)
                     bar.set_postfix(reward=f"{result.reward:.0f}", goals=goals, falls=falls)
                     record.episodes_done = episode
-                    if config.validation_episodes and (episode % config.validation_every == 0
-                                                       or episode == config.episodes):
+                    if config.validation_episodes and (
+                        episode % config.validation_every == 0 or episode == config.episodes
+                    ):
                         _validate(learner, env, config, record, run_dir, rows)
                     if episode % config.checkpoint_every == 0 or episode == config.episodes:
                         record.wall_s = wall_before_s + time.perf_counter() - started

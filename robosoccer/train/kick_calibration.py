@@ -42,12 +42,23 @@ def kick_once(bench: SkillBench, foot_offset_m: float, power: float, seed: int) 
     steps = np.linalg.norm(np.diff(path, axis=0), axis=1) * bench.CONTROL_HZ
     heading = float(trace.torso_rpy[0][2])
     deviation = math.degrees(math.remainder(math.atan2(travel[1], travel[0]) - heading, 2 * math.pi))
-    return CalibrationKick(foot_offset_m, power, deviation, float(steps.max()) if len(steps) else 0.0,
-                           float(np.hypot(*travel)), trace.fell())
+    return CalibrationKick(
+        foot_offset_m,
+        power,
+        deviation,
+        float(steps.max()) if len(steps) else 0.0,
+        float(np.hypot(*travel)),
+        trace.fell(),
+    )
 
 
-def calibrate(offsets_m=(-0.02, -0.01, 0.0, 0.01, 0.02), powers=(0.4, 0.7, 1.0), repeats: int = 3,
-              seed: int = 2020, progress: bool = False) -> tuple[KickModel, list[CalibrationKick]]:
+def calibrate(
+    offsets_m=(-0.02, -0.01, 0.0, 0.01, 0.02),
+    powers=(0.4, 0.7, 1.0),
+    repeats: int = 3,
+    seed: int = 2020,
+    progress: bool = False,
+) -> tuple[KickModel, list[CalibrationKick]]:
     """Kick every (offset, power) ``repeats`` times and fit the model to the kicks that moved the ball
     at least 0.2 m without a fall."""
     from tqdm import tqdm
@@ -61,6 +72,10 @@ def calibrate(offsets_m=(-0.02, -0.01, 0.0, 0.01, 0.02), powers=(0.4, 0.7, 1.0),
     finally:
         bench.close()
     good = [k for k in kicks if k.distance_m >= 0.2 and not k.fell]
-    model = KickModel.fit([k.foot_offset_m for k in good], [k.power for k in good],
-                          [k.deviation_deg for k in good], [k.top_speed_mps for k in good])
+    model = KickModel.fit(
+        [k.foot_offset_m for k in good],
+        [k.power for k in good],
+        [k.deviation_deg for k in good],
+        [k.top_speed_mps for k in good],
+    )
     return model, kicks

@@ -67,8 +67,14 @@ def _play(scene: KickScene, controller: str, learned: LearnedKick | None, trial_
     return fell, scene.roll_out(robot_asleep=not fell)
 
 
-def compare_kicks(learned_kick: str, trials: int = 50, seed: int = 0, ball_spot: str = "penalty_mark",
-                  pose_noise_rad: float = 0.02, progress: bool = False) -> list[KickTrial]:
+def compare_kicks(
+    learned_kick: str,
+    trials: int = 50,
+    seed: int = 0,
+    ball_spot: str = "penalty_mark",
+    pose_noise_rad: float = 0.02,
+    progress: bool = False,
+) -> list[KickTrial]:
     """Every trial with both controllers; the learned kick's own set-up (offsets, rates) from its card."""
     from tqdm import tqdm
 
@@ -85,8 +91,17 @@ def compare_kicks(learned_kick: str, trials: int = 50, seed: int = 0, ball_spot:
                 travel = scene.ball.position()[:2] - np.array(scene.ball_start_xy)
                 heading = math.atan2(-scene.ball_start_xy[1], GOAL_LINE_X_M - scene.ball_start_xy[0])  # goal centre
                 error = math.degrees(math.remainder(math.atan2(travel[1], travel[0]) - heading, 2 * math.pi))
-                results.append(KickTrial(controller, trial, outcome, fell, scene.ball_top_speed_mps,
-                                         float(np.hypot(*travel)), abs(error) if np.hypot(*travel) > 0.01 else 180.0))
+                results.append(
+                    KickTrial(
+                        controller,
+                        trial,
+                        outcome,
+                        fell,
+                        scene.ball_top_speed_mps,
+                        float(np.hypot(*travel)),
+                        abs(error) if np.hypot(*travel) > 0.01 else 180.0,
+                    )
+                )
     finally:
         scene.close()
     return results
@@ -99,7 +114,8 @@ def summary(results: list[KickTrial]) -> dict[str, dict[str, Any]]:
         if not rows:
             continue
         table[controller] = {
-            "trials": len(rows), "goals": sum(r.outcome == "goal" for r in rows),
+            "trials": len(rows),
+            "goals": sum(r.outcome == "goal" for r in rows),
             "falls": sum(r.fell for r in rows),
             "outcomes": {o: sum(r.outcome == o for r in rows) for o in sorted({r.outcome for r in rows})},
             "mean_top_speed_mps": float(np.mean([r.ball_top_speed_mps for r in rows])),

@@ -63,8 +63,10 @@ class League:
         """One duel's result into both members' ratings and counts."""
         striker, keeper = self.get(striker_id), self.get(keeper_id)
         if (striker.role, keeper.role) != ("striker", "keeper"):
-            raise ValueError(f"a game is a striker against a keeper, got {striker.role} {striker_id!r} "
-                             f"against {keeper.role} {keeper_id!r}")
+            raise ValueError(
+                f"a game is a striker against a keeper, got {striker.role} {striker_id!r} "
+                f"against {keeper.role} {keeper_id!r}"
+            )
         expected = expected_score(striker.rating, keeper.rating)
         score = 1.0 if goal else 0.0
         striker.rating += self.k * (score - expected)

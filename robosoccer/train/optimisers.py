@@ -45,8 +45,12 @@ def rastrigin(x: np.ndarray) -> float:
 
 def ackley(x: np.ndarray) -> float:
     n = len(x)
-    return float(-20.0 * math.exp(-0.2 * math.sqrt(exact.dot(x, x) / n))
-                 - math.exp(math.fsum(math.cos(2.0 * math.pi * v) for v in np.asarray(x).tolist()) / n) + 20.0 + math.e)
+    return float(
+        -20.0 * math.exp(-0.2 * math.sqrt(exact.dot(x, x) / n))
+        - math.exp(math.fsum(math.cos(2.0 * math.pi * v) for v in np.asarray(x).tolist()) / n)
+        + 20.0
+        + math.e
+    )
 
 
 @dataclass(frozen=True)
@@ -96,10 +100,10 @@ def pyswarms_global_best(f, low, high, budget: int, rng: np.random.Generator, pa
     with _pyswarms_quiet_and_seeded(rng):
         from pyswarms.single import GlobalBestPSO  # its import configures logging too
 
-        optimiser = GlobalBestPSO(n_particles=particles, dimensions=low.size, options=options, bounds=(low, high),
-                                  init_pos=start)
-        cost, _ = optimiser.optimize(lambda xs: np.array([f(x) for x in xs]), iters=budget // particles,
-                                     verbose=False)
+        optimiser = GlobalBestPSO(
+            n_particles=particles, dimensions=low.size, options=options, bounds=(low, high), init_pos=start
+        )
+        cost, _ = optimiser.optimize(lambda xs: np.array([f(x) for x in xs]), iters=budget // particles, verbose=False)
     return float(cost)
 
 
@@ -144,28 +148,44 @@ def compare_on(problem: Problem, budget: int, seeds: int, particles: int, seed: 
     """Every optimiser on ``problem``, ``seeds`` runs each with ``budget`` evaluations (run ``s`` from
     ``episode_seed(seed, s)`` for all of them); each one's median and quartiles of the best fitness,
     every run's value, and in how many runs RSPSO did strictly better than each other optimiser."""
-    results = {o: [minimise_with(o, problem.f, problem.low, problem.high, budget, episode_seed(seed, s), particles)
-                   for s in range(seeds)] for o in OPTIMISERS}
+    results = {
+        o: [
+            minimise_with(o, problem.f, problem.low, problem.high, budget, episode_seed(seed, s), particles)
+            for s in range(seeds)
+        ]
+        for o in OPTIMISERS
+    }
     row: dict = {"problem": problem.name, "dims": problem.dims, "budget": budget, "seeds": seeds, "runs": results}
     for optimiser, values in results.items():
         q1, median, q3 = np.percentile(values, [25, 50, 75])
         row[optimiser] = {"median": float(median), "q1": float(q1), "q3": float(q3)}
     for other in OPTIMISERS[1:]:
-        row[f"rspso_better_than_{other}"] = int(sum(a < b for a, b in zip(results["rspso"], results[other],
-                                                                           strict=True)))
-        row[f"rspso_worse_than_{other}"] = int(sum(a > b for a, b in zip(results["rspso"], results[other],
-                                                                          strict=True)))
+        row[f"rspso_better_than_{other}"] = int(
+            sum(a < b for a, b in zip(results["rspso"], results[other], strict=True))
+        )
+        row[f"rspso_worse_than_{other}"] = int(
+            sum(a > b for a, b in zip(results["rspso"], results[other], strict=True))
+        )
     return row
 
 
-def compare(functions=tuple(FUNCTIONS), dims=(2, 5, 10), seeds: int = 30, budget_per_dim: int = 500,
-            particles: int = 20, seed: int = 2020, progress: bool = False) -> list[dict]:
+def compare(
+    functions=tuple(FUNCTIONS),
+    dims=(2, 5, 10),
+    seeds: int = 30,
+    budget_per_dim: int = 500,
+    particles: int = 20,
+    seed: int = 2020,
+    progress: bool = False,
+) -> list[dict]:
     """``compare_on`` every (function, dimension), with ``budget_per_dim`` x dims evaluations."""
     from tqdm import tqdm
 
     problems = test_problems(functions, dims)
-    return [compare_on(p, budget_per_dim * p.dims, seeds, particles, seed)
-            for p in tqdm(problems, desc="optimisers", disable=not progress)]
+    return [
+        compare_on(p, budget_per_dim * p.dims, seeds, particles, seed)
+        for p in tqdm(problems, desc="optimisers", disable=not progress)
+    ]
 
 
 def markdown_table(rows: list[dict], digits: int = 3) -> str:
@@ -174,10 +194,14 @@ def markdown_table(rows: list[dict], digits: int = 3) -> str:
     versus = " | ".join(f"RSPSO vs {OPTIMISER_NAMES[o]}: better / worse runs" for o in OPTIMISERS[1:])
     lines = [f"| problem | dims | budget | {header} | {versus} |", "|---" * (3 + 2 * len(OPTIMISERS) - 1) + "|"]
     for row in rows:
-        cells = [f"{row[o]['median']:.{digits}g} [{row[o]['q1']:.{digits}g}, {row[o]['q3']:.{digits}g}]"
-                 for o in OPTIMISERS]
-        wins = [f"{row[f'rspso_better_than_{o}']} / {row[f'rspso_worse_than_{o}']} of {row['seeds']}"
-                for o in OPTIMISERS[1:]]
-        lines.append(f"| {row['problem']} | {row['dims']} | {row['budget']} | {' | '.join(cells)} | "
-                     f"{' | '.join(wins)} |")
+        cells = [
+            f"{row[o]['median']:.{digits}g} [{row[o]['q1']:.{digits}g}, {row[o]['q3']:.{digits}g}]" for o in OPTIMISERS
+        ]
+        wins = [
+            f"{row[f'rspso_better_than_{o}']} / {row[f'rspso_worse_than_{o}']} of {row['seeds']}"
+            for o in OPTIMISERS[1:]
+        ]
+        lines.append(
+            f"| {row['problem']} | {row['dims']} | {row['budget']} | {' | '.join(cells)} | {' | '.join(wins)} |"
+        )
     return "\n".join(lines)

@@ -55,8 +55,13 @@ def learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 50)
         with validation_csv.open(newline="") as handle:
             checks = list(csv.DictReader(handle))
         twin = right.twinx()
-        twin.plot([int(c["episode"]) for c in checks], [float(c["save_rate"]) for c in checks], "o-",
-                  color="tab:green", label="validation save rate (greedy)")
+        twin.plot(
+            [int(c["episode"]) for c in checks],
+            [float(c["save_rate"]) for c in checks],
+            "o-",
+            color="tab:green",
+            label="validation save rate (greedy)",
+        )
         twin.set(ylim=(0, 1), ylabel="validation save rate on target")
         twin.legend(loc="lower right")
     for axis in (left, right):
@@ -76,8 +81,12 @@ def kick_learning_curve(csv_path: Path, png_path: Path, title: str, window: int 
     left.plot(episodes, moving_average(rewards, window), color="tab:blue", label=f"moving average of {window}")
     left.set(xlabel="episode", ylabel="reward (claes2009)", title=title)
     left.legend(loc="lower right", fontsize=8)
-    for outcome, colour in (("fallen", "tab:red"), ("goal", "tab:green"), ("short", "tab:gray"),
-                            ("wide", "tab:orange")):
+    for outcome, colour in (
+        ("fallen", "tab:red"),
+        ("goal", "tab:green"),
+        ("short", "tab:gray"),
+        ("wide", "tab:orange"),
+    ):
         share = [float(r["outcome"] == outcome) for r in rows]
         right.plot(episodes, moving_average(share, window), color=colour, label=outcome)
     distance = moving_average([float(r["ball_distance_m"]) for r in rows], window)
@@ -89,8 +98,14 @@ def kick_learning_curve(csv_path: Path, png_path: Path, title: str, window: int 
     if validation_csv.exists():
         with validation_csv.open(newline="") as handle:
             checks = list(csv.DictReader(handle))
-        left.plot([int(c["episode"]) for c in checks], [float(c["mean_reward"]) for c in checks], "o-",
-                  color="tab:green", ms=3, label="greedy replay (validation)")
+        left.plot(
+            [int(c["episode"]) for c in checks],
+            [float(c["mean_reward"]) for c in checks],
+            "o-",
+            color="tab:green",
+            ms=3,
+            label="greedy replay (validation)",
+        )
         left.legend(loc="lower right", fontsize=8)
     right.legend(loc="upper left", fontsize=8)
     for axis in (left, right):

@@ -29,8 +29,12 @@ class WorkerPool:
     def _new_pool(self) -> ProcessPoolExecutor:
         return ProcessPoolExecutor(max_workers=self.workers, initializer=self.initializer)
 
-    def run(self, function: Callable[[Any], Any], jobs: Sequence[Any],
-            on_done: Callable[[Any, Any], Iterable[Any] | None] | None = None) -> list[Any]:
+    def run(
+        self,
+        function: Callable[[Any], Any],
+        jobs: Sequence[Any],
+        on_done: Callable[[Any, Any], Iterable[Any] | None] | None = None,
+    ) -> list[Any]:
         """``function(job)`` for every job, and for every job ``on_done(job, result)`` returns (called in
         this process as each job finishes, in the order they finish); the results in submission order."""
         queue = list(jobs)
@@ -75,13 +79,19 @@ class WorkerPool:
         for index in lost:
             losses[index] = losses.get(index, 0) + 1
             if losses[index] >= MAX_LOSSES:
-                raise RuntimeError(f"a job ({type(queue[index]).__name__} number {index}) lost its worker "
-                                   f"{MAX_LOSSES} times: giving up")
+                raise RuntimeError(
+                    f"a job ({type(queue[index]).__name__} number {index}) lost its worker "
+                    f"{MAX_LOSSES} times: giving up"
+                )
         self._pool.shutdown(cancel_futures=True)
         self._pool = self._new_pool()
         self.restarts += 1
-        print(f"warning: a worker process died; {len(lost)} unfinished job{'s' if len(lost) > 1 else ''} "
-              f"run again on a new pool of {self.workers}", file=sys.stderr, flush=True)
+        print(
+            f"warning: a worker process died; {len(lost)} unfinished job{'s' if len(lost) > 1 else ''} "
+            f"run again on a new pool of {self.workers}",
+            file=sys.stderr,
+            flush=True,
+        )
 
     def close(self) -> None:
         self._pool.shutdown(cancel_futures=True)

@@ -71,19 +71,38 @@ def plan(config: Rspso2020Config, out: Path) -> list[Job]:
             for first in range(0, config.shots_per_distance, config.chunk):
                 count = min(config.chunk, config.shots_per_distance - first)
                 name = f"{opponent}_{k}_{first:04d}"
-                payload = {"config": config_data, "opponent": opponent, "distance_index": k, "first": first,
-                           "count": count}
+                payload = {
+                    "config": config_data,
+                    "opponent": opponent,
+                    "distance_index": k,
+                    "first": first,
+                    "count": count,
+                }
                 jobs.append(Job("duels", name, str(out / "duels" / f"{name}.json"), payload, count))
     o = config.optimisers
     for function in o.functions:
         for d in o.dims:
             name = f"{function}_{d}"
-            jobs.append(Job("functions", name, str(out / "optimisers" / f"{name}.json"),
-                            {"config": config_data, "function": function, "dims": d}, 0))
+            jobs.append(
+                Job(
+                    "functions",
+                    name,
+                    str(out / "optimisers" / f"{name}.json"),
+                    {"config": config_data, "function": function, "dims": d},
+                    0,
+                )
+            )
     for situation in range(o.aiming_situations):
         name = f"aiming_{situation:03d}"
-        jobs.append(Job("aiming", name, str(out / "optimisers" / f"{name}.json"),
-                        {"config": config_data, "situation": situation}, 0))
+        jobs.append(
+            Job(
+                "aiming",
+                name,
+                str(out / "optimisers" / f"{name}.json"),
+                {"config": config_data, "situation": situation},
+                0,
+            )
+        )
     return jobs
 
 
@@ -94,8 +113,9 @@ def run_job(job: Job) -> str:
     torch.set_num_threads(1)  # one core per worker
     config = validate(Rspso2020Config, job.payload["config"], job.name)
     if job.kind == "duels":
-        result: Any = play_duels(config, job.payload["opponent"], job.payload["distance_index"],
-                                 job.payload["first"], job.payload["count"])
+        result: Any = play_duels(
+            config, job.payload["opponent"], job.payload["distance_index"], job.payload["first"], job.payload["count"]
+        )
     elif job.kind == "functions":
         result = compare_function(config, job.payload["function"], job.payload["dims"])
     else:
@@ -112,12 +132,18 @@ def make_striker(config: Rspso2020Config, use_keeper: bool):
     from robosoccer.rules.kick_model import KickModel
 
     s = config.striker
-    return RSPSOStriker(KickModel.load(POLICY_DIR / "kick_model.json"), RSPSOSettings(particles=s.particles),
-                        budget=s.budget, min_power=s.min_power, use_keeper=use_keeper)
+    return RSPSOStriker(
+        KickModel.load(POLICY_DIR / "kick_model.json"),
+        RSPSOSettings(particles=s.particles),
+        budget=s.budget,
+        min_power=s.min_power,
+        use_keeper=use_keeper,
+    )
 
 
-def play_duels(config: Rspso2020Config, opponent: str, distance_index: int, first: int,
-               count: int) -> list[dict[str, Any]]:
+def play_duels(
+    config: Rspso2020Config, opponent: str, distance_index: int, first: int, count: int
+) -> list[dict[str, Any]]:
     from robosoccer.agents.keeper_rules import RulesKeeper
     from robosoccer.envs.penalty import PenaltyEnv
     from robosoccer.envs.skill_mode import KEEPER_ACTIONS
@@ -147,17 +173,28 @@ def play_duels(config: Rspso2020Config, opponent: str, distance_index: int, firs
             striker.act(observations[STRIKER], infos[STRIKER])  # the set-up: RSPSO runs here
             plan_s = time.perf_counter() - started
             while env.agents:
-                keeper_action = keeper.act(observations[KEEPER], infos[KEEPER]) if opponent != "empty" \
-                    else stand_still
+                keeper_action = keeper.act(observations[KEEPER], infos[KEEPER]) if opponent != "empty" else stand_still
                 actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]), KEEPER: keeper_action}
                 observations, _, _, _, infos = env.step(actions)
             decision = striker.decision
-            rows.append({"shot": shot, "distance_m": distance, "angle_deg": angle, "outcome": env.outcome,
-                         "aim": decision["aim"], "power": decision["power"], "target_y_m": decision["target_y_m"],
-                         "slack_s": decision["slack_s"] if math.isfinite(decision["slack_s"]) else None,
-                         "fitness": decision["fitness"], "evaluations": decision["evaluations"],
-                         "keeper_y_m": decision["keeper_y_m"], "time_s": round(float(infos[STRIKER]["time_s"]), 4),
-                         "plan_ms": round(1000 * plan_s, 2), "keeper_touched": bool(env.scene.ball.touched_by(KEEPER))})
+            rows.append(
+                {
+                    "shot": shot,
+                    "distance_m": distance,
+                    "angle_deg": angle,
+                    "outcome": env.outcome,
+                    "aim": decision["aim"],
+                    "power": decision["power"],
+                    "target_y_m": decision["target_y_m"],
+                    "slack_s": decision["slack_s"] if math.isfinite(decision["slack_s"]) else None,
+                    "fitness": decision["fitness"],
+                    "evaluations": decision["evaluations"],
+                    "keeper_y_m": decision["keeper_y_m"],
+                    "time_s": round(float(infos[STRIKER]["time_s"]), 4),
+                    "plan_ms": round(1000 * plan_s, 2),
+                    "keeper_touched": bool(env.scene.ball.touched_by(KEEPER)),
+                }
+            )
     finally:
         env.close()
     return rows
@@ -213,6 +250,7 @@ def run_jobs(jobs: list[Job], workers: int, progress: bool) -> int:
                 bar.update(1)
                 bar.set_postfix_str(job.name)
             return duels
+
         def done(job: Job, _result) -> None:
             bar.update(1)
             bar.set_postfix_str(job.name)
@@ -228,8 +266,13 @@ def run_jobs(jobs: list[Job], workers: int, progress: bool) -> int:
 def _rate(rows: list[dict[str, Any]]) -> dict[str, Any]:
     goals = sum(r["outcome"] == "goal" for r in rows)
     low, high = wilson_interval(goals, len(rows))
-    return {"shots": len(rows), "goals": goals, "success_rate": goals / len(rows) if rows else 0.0,
-            "ci95": [low, high], "outcomes": dict(Counter(r["outcome"] for r in rows))}
+    return {
+        "shots": len(rows),
+        "goals": goals,
+        "success_rate": goals / len(rows) if rows else 0.0,
+        "ci95": [low, high],
+        "outcomes": dict(Counter(r["outcome"] for r in rows)),
+    }
 
 
 def summarise(config: Rspso2020Config, jobs: list[Job]) -> dict[str, Any]:
@@ -251,13 +294,22 @@ def summarise(config: Rspso2020Config, jobs: list[Job]) -> dict[str, Any]:
             entry["by_angle"] = {str(a): _rate([r for r in here if r["angle_deg"] == a]) for a in config.angles_deg}
             by_distance[str(d)] = entry
         success[opponent] = {"by_distance": by_distance, "all": _rate(rows)}
-    return {"success": success, "optimisers": comparison, "seeds": _seeds(config.seed),
-            "paper": {str(d): rate for d, rate in PAPER_SUCCESS.items()}}
+    return {
+        "success": success,
+        "optimisers": comparison,
+        "seeds": _seeds(config.seed),
+        "paper": {str(d): rate for d, rate in PAPER_SUCCESS.items()},
+    }
 
 
 @one_run_at_a_time
-def run_rspso2020(config: Rspso2020Config, out: str | Path, workers: int = 1, progress: bool = True,
-                  command: str = "robosoccer experiment rspso2020") -> Path:
+def run_rspso2020(
+    config: Rspso2020Config,
+    out: str | Path,
+    workers: int = 1,
+    progress: bool = True,
+    command: str = "robosoccer experiment rspso2020",
+) -> Path:
     """Run (or resume) the experiment into ``out``; returns the report's path."""
     from robosoccer.train.rspso2020_report import figure, markdown
 
@@ -266,8 +318,9 @@ def run_rspso2020(config: Rspso2020Config, out: str | Path, workers: int = 1, pr
     jobs = plan(config, out)
     ran = any(not Path(j.file).exists() for j in jobs)
     duels = run_jobs(jobs, workers, progress)
-    timings = record_timing(out, {"workers": workers, "duels": duels,
-                                  "wall_s": round(time.monotonic() - started, 1)} if ran else None)
+    timings = record_timing(
+        out, {"workers": workers, "duels": duels, "wall_s": round(time.monotonic() - started, 1)} if ran else None
+    )
     summary = summarise(config, jobs)
     figure(config, summary, out / "success_rate.png")
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())

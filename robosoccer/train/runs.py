@@ -42,8 +42,9 @@ def run_dir_lock(out: str | Path):
         handle.seek(0)
         holder = handle.read().strip() or "another process"
         handle.close()
-        raise RunDirError(f"{out} is in use by another run ({holder}): wait for it to end or pick another "
-                          "--out directory") from None
+        raise RunDirError(
+            f"{out} is in use by another run ({holder}): wait for it to end or pick another --out directory"
+        ) from None
     handle.truncate(0)
     handle.write(f"pid {os.getpid()}\n")
     handle.flush()
@@ -83,10 +84,15 @@ def source_commit() -> str:
     """The git commit of the clone around the working directory, ``+changes`` when tracked files outside
     reports/ differ from it, or ``no git`` (an installed package run elsewhere)."""
     try:
-        head = subprocess.run(["git", "rev-parse", "--short=7", "HEAD"], capture_output=True, text=True,
-                              check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!reports"],
-                               capture_output=True, text=True, check=True).stdout.strip()
+        head = subprocess.run(
+            ["git", "rev-parse", "--short=7", "HEAD"], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!reports"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "no git"
     return head + ("+changes" if dirty else "")

@@ -86,8 +86,11 @@ def _new_learner(config: SelfPlayConfig, role: str):
         init = config.striker.init
     else:
         settings = config.keeper.q if kind == "keeper_q" else config.keeper.dqn
-        learner = (LEARNERS[kind](settings, learning=True) if kind == "keeper_q"
-                   else LEARNERS[kind](settings, learning=True, seed=config.seed))
+        learner = (
+            LEARNERS[kind](settings, learning=True)
+            if kind == "keeper_q"
+            else LEARNERS[kind](settings, learning=True, seed=config.seed)
+        )
         init = config.keeper.init
     if init is None:
         return learner
@@ -226,11 +229,22 @@ class SelfPlayRun:
         rows = []
         for duel, (opponent, result) in enumerate(zip(opponents, results, strict=True)):
             learner.apply_recorded(result["updates"][role])
-            striker, keeper = (f"{role} (learning)", opponent.id) if role == "striker" else \
-                (opponent.id, f"{role} (learning)")
-            rows.append({"phase": phase, "batch": batch, "duel": duel, "learning": role, "striker": striker,
-                         "keeper": keeper, "seed": result["seed"], "outcome": result["outcome"],
-                         "learner_reward": result["rewards"][role]})
+            striker, keeper = (
+                (f"{role} (learning)", opponent.id) if role == "striker" else (opponent.id, f"{role} (learning)")
+            )
+            rows.append(
+                {
+                    "phase": phase,
+                    "batch": batch,
+                    "duel": duel,
+                    "learning": role,
+                    "striker": striker,
+                    "keeper": keeper,
+                    "seed": result["seed"],
+                    "outcome": result["outcome"],
+                    "learner_reward": result["rewards"][role],
+                }
+            )
         for row in rows:
             writer.writerow(row)
         return rows
@@ -252,8 +266,15 @@ class SelfPlayRun:
         rows = []
         for (striker_id, keeper_id), result in zip(pairs, results, strict=True):
             self.league.record_game(striker_id, keeper_id, result["goal"])
-            rows.append({"phase": self.state.phase, "striker": striker_id, "keeper": keeper_id,
-                         "seed": result["seed"], "outcome": result["outcome"]})
+            rows.append(
+                {
+                    "phase": self.state.phase,
+                    "striker": striker_id,
+                    "keeper": keeper_id,
+                    "seed": result["seed"],
+                    "outcome": result["outcome"],
+                }
+            )
         return rows
 
 
@@ -264,8 +285,11 @@ class _Logs:
         from torch.utils.tensorboard import SummaryWriter
 
         self.handles, self.writers = {}, {}
-        for name, fields in (("episodes", EPISODE_FIELDS), ("evaluations", EVALUATION_FIELDS),
-                             ("ratings", RATING_FIELDS)):
+        for name, fields in (
+            ("episodes", EPISODE_FIELDS),
+            ("evaluations", EVALUATION_FIELDS),
+            ("ratings", RATING_FIELDS),
+        ):
             path = run_dir / f"{name}.csv"
             kept = read_rows(path, rows[name])
             handle = path.open("w", newline="")
@@ -300,15 +324,17 @@ def claim_run_dir(config: SelfPlayConfig, out: str | Path) -> Path:
         except yaml.YAMLError:
             theirs = None
         if not isinstance(theirs, dict) or {**theirs, "phases": 0} != {**mine, "phases": 0}:
-            raise RunDirError(f"{out} holds a self-play run with another config: pick a new --out directory "
-                              "or delete it")
+            raise RunDirError(
+                f"{out} holds a self-play run with another config: pick a new --out directory or delete it"
+            )
     write_atomically(path, yaml.safe_dump(mine, sort_keys=False).encode())
     return out
 
 
 @one_run_at_a_time
-def run_selfplay(config: SelfPlayConfig, out: str | Path, backend: LocalBackend | RayBackend,
-                 progress: bool = True) -> SelfPlaySummary:
+def run_selfplay(
+    config: SelfPlayConfig, out: str | Path, backend: LocalBackend | RayBackend, progress: bool = True
+) -> SelfPlaySummary:
     """Run (or resume) self-play in ``out`` on ``backend``."""
     from tqdm import tqdm
 
@@ -320,8 +346,14 @@ def run_selfplay(config: SelfPlayConfig, out: str | Path, backend: LocalBackend 
     batches = config.duels_per_phase // config.batch_duels
     logs = _Logs(run_dir, s.rows, s.duels_done)
     total = config.phases * config.duels_per_phase
-    bar = tqdm(total=total, initial=min(s.duels_done, total), desc="self-play", unit="duel",
-               disable=not progress, dynamic_ncols=True)
+    bar = tqdm(
+        total=total,
+        initial=min(s.duels_done, total),
+        desc="self-play",
+        unit="duel",
+        disable=not progress,
+        dynamic_ncols=True,
+    )
     interrupted = False
     try:
         with stop_on_sigint() as stop:
@@ -345,8 +377,11 @@ def run_selfplay(config: SelfPlayConfig, out: str | Path, backend: LocalBackend 
                 run.checkpoint()
             interrupted = s.phase < config.phases
             if interrupted:
-                bar.write(f"stopped in phase {s.phase} after {s.duels_done} training duels: checkpoint in "
-                          f"{run_dir}; run the same command again to resume", file=sys.stderr)
+                bar.write(
+                    f"stopped in phase {s.phase} after {s.duels_done} training duels: checkpoint in "
+                    f"{run_dir}; run the same command again to resume",
+                    file=sys.stderr,
+                )
     finally:
         bar.close()
         logs.close()
@@ -374,10 +409,10 @@ def _finish_phase(run: SelfPlayRun, role: str, logs: _Logs) -> None:
         logs.writers["evaluations"].writerow(row)
     s.rows["evaluations"] += len(rows)
     for m in run.league.members:
-        logs.writers["ratings"].writerow({"phase": s.phase, "member": m.id, "role": m.role,
-                                          "rating": round(m.rating, 3), "games": m.games})
+        logs.writers["ratings"].writerow(
+            {"phase": s.phase, "member": m.id, "role": m.role, "rating": round(m.rating, 3), "games": m.games}
+        )
         logs.board.add_scalar(f"elo/{m.id}", m.rating, s.duels_done)
     s.rows["ratings"] += len(run.league.members)
     s.phase += 1
     s.batch = 0
-

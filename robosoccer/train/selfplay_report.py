@@ -35,8 +35,7 @@ def league_figure(run, path: Path) -> Path:
     plt = _pyplot()
     table = run.league.table()[::-1]
     fig, axis = plt.subplots(figsize=(7, 0.35 * len(table) + 1.2))
-    bars = axis.barh([m.id for m in table], [m.rating for m in table],
-                     color=[ROLE_COLOURS[m.role] for m in table])
+    bars = axis.barh([m.id for m in table], [m.rating for m in table], color=[ROLE_COLOURS[m.role] for m in table])
     for bar, member in zip(bars, table, strict=True):
         if member.kind == "baseline":
             bar.set_hatch("//")
@@ -58,8 +57,15 @@ def ratings_figure(run, path: Path) -> Path:
         if not points:
             continue
         style = "--" if member.kind == "baseline" else "-"
-        axis.plot(*zip(*points, strict=True), style, marker="o", ms=3, color=ROLE_COLOURS[member.role],
-                  alpha=0.4 + 0.6 * (member is run.league.newest_checkpoint(member.role)), label=member.id)
+        axis.plot(
+            *zip(*points, strict=True),
+            style,
+            marker="o",
+            ms=3,
+            color=ROLE_COLOURS[member.role],
+            alpha=0.4 + 0.6 * (member is run.league.newest_checkpoint(member.role)),
+            label=member.id,
+        )
     from matplotlib.ticker import MaxNLocator
 
     axis.xaxis.set_major_locator(MaxNLocator(integer=True))
@@ -85,14 +91,23 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
     results = run.backend.map(run_duel_job, jobs)
     table = []
     for i, (striker, keeper) in enumerate(pairs):
-        chunk = results[i * len(seeds):(i + 1) * len(seeds)]
+        chunk = results[i * len(seeds) : (i + 1) * len(seeds)]
         goals = sum(r["goal"] for r in chunk)
         low, high = wilson_interval(goals, len(chunk))
         outcomes: dict[str, int] = {}
         for r in chunk:
             outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
-        table.append({"striker": striker.id, "keeper": keeper.id, "duels": len(chunk), "goals": goals,
-                      "goal_rate": goals / len(chunk), "interval": [low, high], "outcomes": outcomes})
+        table.append(
+            {
+                "striker": striker.id,
+                "keeper": keeper.id,
+                "duels": len(chunk),
+                "goals": goals,
+                "goal_rate": goals / len(chunk),
+                "interval": [low, high],
+                "outcomes": outcomes,
+            }
+        )
     result = {"seeds": [seeds[0], seeds[-1]], "pairings": table}
     write_atomically(path, (json.dumps(result, indent=2) + "\n").encode())
     return result
@@ -103,15 +118,19 @@ def final_markdown(result: dict[str, Any]) -> str:
     for p in result["pairings"]:
         low, high = p["interval"]
         outcomes = ", ".join(f"{k} {v}" for k, v in sorted(p["outcomes"].items()))
-        lines.append(f"| {p['striker']} | {p['keeper']} | {p['duels']} | {p['goals']} | "
-                     f"{100 * p['goal_rate']:.1f}% [{100 * low:.1f}, {100 * high:.1f}] | {outcomes} |")
+        lines.append(
+            f"| {p['striker']} | {p['keeper']} | {p['duels']} | {p['goals']} | "
+            f"{100 * p['goal_rate']:.1f}% [{100 * low:.1f}, {100 * high:.1f}] | {outcomes} |"
+        )
     return "\n".join(lines)
 
 
 def write_report(run, progress: bool = True) -> list[Path]:
     """league.md, league.png, ratings.png, and the final evaluation when the config asks for one."""
-    text = f"# Self-play league\n\nRun directory `{run.dir}`, {run.state.phase} phases, " \
-           f"{run.state.duels_done} training duels.\n\n{league_markdown(run)}\n"
+    text = (
+        f"# Self-play league\n\nRun directory `{run.dir}`, {run.state.phase} phases, "
+        f"{run.state.duels_done} training duels.\n\n{league_markdown(run)}\n"
+    )
     figures = [league_figure(run, run.dir / "league.png"), ratings_figure(run, run.dir / "ratings.png")]
     if run.config.final_eval_duels:
         result = final_evaluation(run, progress)

@@ -144,13 +144,18 @@ class SkillBench:
         target = self.robot.torso_position()
         view = self.client.computeViewMatrixFromYawPitchRoll(
             cameraTargetPosition=(float(target[0]), float(target[1]), 0.22),
-            distance=1.1, yaw=50.0, pitch=-18.0, roll=0.0, upAxisIndex=2,
+            distance=1.1,
+            yaw=50.0,
+            pitch=-18.0,
+            roll=0.0,
+            upAxisIndex=2,
         )
         projection = self.client.computeProjectionMatrixFOV(
             fov=60.0, aspect=width_px / height_px, nearVal=0.05, farVal=20.0
         )
-        rgba = self.client.getCameraImage(width_px, height_px, view, projection, renderer=p.ER_TINY_RENDERER,
-                                      flags=p.ER_NO_SEGMENTATION_MASK)[2]
+        rgba = self.client.getCameraImage(
+            width_px, height_px, view, projection, renderer=p.ER_TINY_RENDERER, flags=p.ER_NO_SEGMENTATION_MASK
+        )[2]
         return np.asarray(rgba, dtype=np.uint8).reshape(height_px, width_px, 4)[:, :, :3].copy()
 
     def _sample(self, trace: Trace) -> None:

@@ -111,16 +111,26 @@ def _gait(name: str):
 
 PROTOCOLS: tuple[Protocol, ...] = (
     Protocol("stand", "stand", _stand, 1.0, "holds 10 s, tilt < 5 deg"),
-    *(Protocol(f"kick_{s}", f"kick_{s}", _kick(s), 0.95, "full power: ball >= 3 m, still standing") for s in
-      ("left", "right")),
-    *(Protocol(f"dive_{s}", f"dive_{s}", _dive(s), 1.0, f"lying {s} within 1.2 s, reach >= 0.45 m") for s in
-      ("left", "right")),
-    *(Protocol(f"stand_up from {p}", "stand_up", _stand_up(p), 0.9, "upright (tilt < 15 deg) within 10 s") for p in
-      (LYING_LEFT, LYING_RIGHT, LYING_BACK, LYING_FRONT)),
-    *(Protocol(f"roll_{s}", f"roll_{s}", _roll(s), 0.9, "ball at the chest pushed >= 0.3 m out") for s in
-      ("left", "right")),
-    *(Protocol(n, n, _gait(n), 0.95, ">= 4 cm/s over 5 s, no fall") for n in
-      ("strafe_left", "strafe_right", "step_forward", "step_backward")),
+    *(
+        Protocol(f"kick_{s}", f"kick_{s}", _kick(s), 0.95, "full power: ball >= 3 m, still standing")
+        for s in ("left", "right")
+    ),
+    *(
+        Protocol(f"dive_{s}", f"dive_{s}", _dive(s), 1.0, f"lying {s} within 1.2 s, reach >= 0.45 m")
+        for s in ("left", "right")
+    ),
+    *(
+        Protocol(f"stand_up from {p}", "stand_up", _stand_up(p), 0.9, "upright (tilt < 15 deg) within 10 s")
+        for p in (LYING_LEFT, LYING_RIGHT, LYING_BACK, LYING_FRONT)
+    ),
+    *(
+        Protocol(f"roll_{s}", f"roll_{s}", _roll(s), 0.9, "ball at the chest pushed >= 0.3 m out")
+        for s in ("left", "right")
+    ),
+    *(
+        Protocol(n, n, _gait(n), 0.95, ">= 4 cm/s over 5 s, no fall")
+        for n in ("strafe_left", "strafe_right", "step_forward", "step_backward")
+    ),
     *(Protocol(n, n, _gait(n), 0.95, ">= 20 deg in 5 s, no fall") for n in ("turn_left", "turn_right")),
 )
 PROTOCOL_BY_LABEL = {protocol.label: protocol for protocol in PROTOCOLS}
