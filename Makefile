@@ -27,6 +27,8 @@ bench: $(STAMP)
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check robosoccer tests scripts
+	$(VENV)/bin/ruff format --check robosoccer tests scripts
+	$(VENV)/bin/mypy
 
 clean:
 	rm -rf $(VENV)

@@ -24,6 +24,7 @@ from typing import Any
 
 import robosoccer
 from robosoccer.config import KEEPER_DRILL
+from robosoccer.errors import RobosoccerError
 
 SKILL_STRIKERS = ("striker_scripted", "rspso_striker", "striker_q")
 SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn")
@@ -68,7 +69,7 @@ print(json.dumps({"cpu_s": cpu_s, "simulated_s": simulated, "outcomes": outcomes
 """
 
 
-class BenchAgainstError(RuntimeError):
+class BenchAgainstError(RobosoccerError, RuntimeError):
     """The other commit cannot be had (not a git checkout, an unknown revision)."""
 
 

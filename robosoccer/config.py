@@ -15,6 +15,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from robosoccer.errors import RobosoccerError
 from robosoccer.sim.materials import (
     BALL_CARPET_FRICTION,
     BALL_CARPET_RESTITUTION,
@@ -27,7 +28,7 @@ from robosoccer.sim.materials import (
 )
 
 
-class ConfigError(ValueError):
+class ConfigError(RobosoccerError, ValueError):
     """A config file or override that does not fit its model; the message names the key path."""
 
 

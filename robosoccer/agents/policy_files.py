@@ -13,13 +13,14 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from robosoccer.errors import RobosoccerError
 from robosoccer.resources import data_dir
 
 POLICY_DIR = data_dir("policies")
 CARD_FORMAT = 1
 
 
-class PolicyFileError(ValueError):
+class PolicyFileError(RobosoccerError, ValueError):
     """A policy file that is missing, damaged or does not fit; the message says what to do."""
 
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from robosoccer.agents.base import Policy, RandomPolicy
 from robosoccer.agents.scripted import ScriptedStriker, StandingPolicy
 from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.errors import RobosoccerError
 from robosoccer.sim.scene import KEEPER, STRIKER
 
 
@@ -98,7 +99,7 @@ POLICIES: dict[str, PolicyEntry] = {
 ROLE_DEFAULTS = {STRIKER: "rspso_striker", KEEPER: "keeper_q"}  # the shipped trained ones
 
 
-class UnknownPolicyError(ValueError):
+class UnknownPolicyError(RobosoccerError, ValueError):
     """A policy name that is not registered, or one used in a role or mode it does not fit."""
 
 

@@ -41,6 +41,7 @@ from robosoccer.config import PenaltyEnvConfig, validate
 from robosoccer.envs import penalty_obs, skill_mode
 from robosoccer.envs.render import render_rgb
 from robosoccer.envs.starts import draw_start, end_rewards
+from robosoccer.errors import RobosoccerError
 from robosoccer.perception.keeper_view import BallEstimate, KeeperPerception
 from robosoccer.rules.referee import ABORTED, TIMEOUT, Referee
 from robosoccer.rules.shots import Shot
@@ -54,7 +55,7 @@ AGENTS = (STRIKER, KEEPER)
 OPPONENT = {STRIKER: KEEPER, KEEPER: STRIKER}
 
 
-class InvalidActionError(ValueError):
+class InvalidActionError(RobosoccerError, ValueError):
     """An action that cannot be sent to the robot; the message names agent, expected and found."""
 
 

@@ -15,11 +15,13 @@ from pathlib import Path
 
 import numpy as np
 
+from robosoccer.errors import RobosoccerError
+
 State = tuple[int, ...]
 ALPHA_SCHEDULES = ("constant", "decreasing")
 
 
-class QTableError(ValueError):
+class QTableError(RobosoccerError, ValueError):
     """A Q-table file or argument that does not fit; the message says what was expected."""
 
 

@@ -40,6 +40,8 @@ from typing import Any
 
 import numpy as np
 
+from robosoccer.errors import RobosoccerError
+
 FORMAT = "robosoccer-replay"
 VERSION = 1
 POSE_WIDTH = 7
@@ -69,7 +71,7 @@ INTERRUPTED = (
 MAX_MEMBER_BYTES = 64 * 1024 * 1024  # a chunk is far smaller; refuse anything that would blow up memory
 
 
-class ReplayError(ValueError):
+class ReplayError(RobosoccerError, ValueError):
     """A replay file that cannot be read as one; the message says what is wrong and what to do."""
 
 

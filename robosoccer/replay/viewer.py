@@ -17,13 +17,14 @@ from pathlib import Path
 
 import numpy as np
 
+from robosoccer.errors import RobosoccerError
 from robosoccer.replay.format import DuelRecord, Replay
 from robosoccer.sim.scene import KEEPER, STRIKER
 
 VIDEO_SUFFIXES = (".gif", ".mp4")
 
 
-class NoDisplayError(RuntimeError):
+class NoDisplayError(RobosoccerError, RuntimeError):
     """The GUI viewer needs a display; the message says what to use instead."""
 
 

@@ -15,10 +15,11 @@ from typing import Any
 import numpy as np
 
 from robosoccer.config import Range, ShotConfig
+from robosoccer.errors import RobosoccerError
 from robosoccer.sim.field import GOAL_INNER_WIDTH_M, GOAL_LINE_X_M, PENALTY_MARK_X_M
 
 
-class ShotError(ValueError):
+class ShotError(RobosoccerError, ValueError):
     """A shot given to the env that cannot be played; the message names the field."""
 
 

@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from robosoccer.errors import RobosoccerError
 from robosoccer.sim.nao import (
     ACTUATED_JOINTS,
     ACTUATED_LOWER_RAD,
@@ -49,7 +50,7 @@ INTERPOLATIONS = ("smooth", "linear")
 POSES = {"ready": STAND_POSE_ARRAY}
 
 
-class MotionError(ValueError):
+class MotionError(RobosoccerError, ValueError):
     """A motion file or definition that cannot be played; the message names where."""
 
 

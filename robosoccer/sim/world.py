@@ -9,6 +9,7 @@ import os
 import pybullet as p
 from pybullet_utils.bullet_client import BulletClient
 
+from robosoccer.errors import RobosoccerError
 from robosoccer.sim._quiet import silenced_c_output
 
 PHYSICS_HZ = 240
@@ -68,7 +69,7 @@ class OwnsPhysicsWorld:
     __copy__ = __deepcopy__ = _refuse_copy
 
 
-class DisplayUnavailableError(RuntimeError):
+class DisplayUnavailableError(RobosoccerError, RuntimeError):
     """Raised when the PyBullet GUI is asked for on a machine without a display."""
 
 

@@ -25,12 +25,13 @@ import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
+from robosoccer.errors import RobosoccerError
 from robosoccer.train.pool import MAX_LOSSES, WorkerPool
 
 TASK_RETRIES = MAX_LOSSES  # a Ray task whose worker dies runs again, up to this many times
 
 
-class BackendError(ValueError):
+class BackendError(RobosoccerError, ValueError):
     """A backend that cannot be set up as asked; the message says why."""
 
 

@@ -18,9 +18,10 @@ from typing import Any
 import yaml
 
 from robosoccer.agents.policy_files import write_atomically
+from robosoccer.errors import RobosoccerError
 
 
-class RunDirError(ValueError):
+class RunDirError(RobosoccerError, ValueError):
     """A run directory that holds another run; the message says what to do."""
 
 
