@@ -297,7 +297,7 @@ def _finish_recording(recorder, result, args: argparse.Namespace) -> None:
     import json
     from pathlib import Path
 
-    from robosoccer.agents.policy_files import write_atomically
+    from robosoccer.files import write_atomically
 
     if recorder is not None:
         path = recorder.finish(result.to_dict())
@@ -608,9 +608,9 @@ EXPERIMENTS = {  # name: (config model, module, its run function)
 
 
 def main(argv: list[str] | None = None) -> int:
-    from robosoccer.agents.policy_files import PolicyFileError
     from robosoccer.agents.registry import UnknownPolicyError
     from robosoccer.bench_ab import BenchAgainstError
+    from robosoccer.files import PolicyFileError
     from robosoccer.learning.qtable import QTableError
     from robosoccer.replay.format import ReplayError
     from robosoccer.replay.viewer import NoDisplayError

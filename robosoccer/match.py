@@ -73,7 +73,7 @@ def _name(policy: Policy) -> str:
 
 def _note_decisions(recorder, policies: dict[str, Policy], infos: dict[str, Any], actions: dict[str, Any]) -> None:
     """A decision is an action taken where the env says the agent decides (skill mode)."""
-    from robosoccer.envs.skill_mode import KEEPER_ACTIONS
+    from robosoccer.spec import KEEPER_ACTIONS
 
     for agent, policy in policies.items():
         if not infos[agent].get("deciding", False):

@@ -15,7 +15,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from robosoccer.agents.policy_files import POLICY_DIR  # noqa: E402
+from robosoccer.files import POLICY_DIR  # noqa: E402
 from robosoccer.train.kick_calibration import calibrate  # noqa: E402
 
 

@@ -3,7 +3,7 @@
     python scripts/example_sb3_ppo.py --mode skill --timesteps 20000 --out runs/sb3_keeper
     python scripts/example_sb3_ppo.py --mode joint --timesteps 200000 --max-cycles 300
 
-The keeper (``robosoccer.envs.wrappers.SingleAgentDuel``) faces a fixed striker (``--opponent``,
+The keeper (``robosoccer.single_agent.SingleAgentDuel``) faces a fixed striker (``--opponent``,
 default ``striker_scripted`` in skill mode, ``scripted_kick`` in joint mode). In ``skill`` mode an env
 step is one keeper decision (a motion from Fossel 2010's ten), in ``joint`` mode one control step of
 25 joint targets. Before and after training
@@ -59,7 +59,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from stable_baselines3 import PPO
 
-    from robosoccer.envs.wrappers import SingleAgentDuel
+    from robosoccer.single_agent import SingleAgentDuel
 
     opponent = args.opponent or {"skill": "striker_scripted", "joint": "scripted_kick"}[args.mode]
     env = SingleAgentDuel("keeper", opponent=opponent, action_mode=args.mode, max_cycles=args.max_cycles)

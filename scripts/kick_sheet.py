@@ -18,11 +18,9 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from robosoccer.config import KickEnvConfig  # noqa: E402
+from robosoccer.envs.kick_controllers import KickController, LearnedKick, ScriptedKick  # noqa: E402
 from robosoccer.envs.kick_scene import BALANCE_HZ, KickScene  # noqa: E402
-from robosoccer.envs.learned_kick import LearnedKick  # noqa: E402
 from robosoccer.envs.render import render_view  # noqa: E402
-from robosoccer.sim.motions import MotionPlayer  # noqa: E402
-from robosoccer.sim.skills.kick import build_kick  # noqa: E402
 from robosoccer.sim.world import PHYSICS_HZ  # noqa: E402
 
 MOMENTS_S = (1.1, 1.5, 1.8, 1.95, 2.4, 3.2)
@@ -32,17 +30,12 @@ WIDTH, HEIGHT = 240, 200
 def frames(controller: str, learned: LearnedKick, config: KickEnvConfig) -> list[Image.Image]:
     scene = KickScene(config)
     pose = scene.place(np.random.default_rng(0))
-    if controller == "scripted":
-        player = MotionPlayer()
-        player.start(build_kick("left", 1.0), pose)
-        step = lambda: player.step(1.0 / BALANCE_HZ)  # noqa: E731
-    else:
-        learned.start(pose)
-        step = lambda: learned.step(scene.robot)  # noqa: E731
+    kick: KickController = ScriptedKick(1.0 / BALANCE_HZ) if controller == "scripted" else learned
+    kick.start(pose, 1.0)
     images, control_step = [], 0
     for moment in MOMENTS_S:
         while control_step < round(moment * BALANCE_HZ):
-            scene.robot.set_targets(step())
+            scene.robot.set_targets(kick.step(scene.robot))
             for _ in range(PHYSICS_HZ // BALANCE_HZ):
                 scene.step()
             control_step += 1

@@ -114,7 +114,7 @@ def part_replays(samples: int, folder: Path) -> dict:
 
 
 def part_policy_files(folder: Path) -> dict:
-    from robosoccer.agents.policy_files import PolicyFileError
+    from robosoccer.files import PolicyFileError
     from robosoccer.learning.qtable import QTableError
     from tests.test_hostile_policy_files import hostile_cases
 

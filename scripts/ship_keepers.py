@@ -16,7 +16,7 @@ sys.path.insert(0, str(REPO))
 
 from robosoccer.agents.keeper_dqn import DQNKeeper  # noqa: E402
 from robosoccer.agents.keeper_q import QKeeper  # noqa: E402
-from robosoccer.agents.policy_files import POLICY_DIR  # noqa: E402
+from robosoccer.files import POLICY_DIR  # noqa: E402
 from robosoccer.train.keeper import policy_path  # noqa: E402
 
 

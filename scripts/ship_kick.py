@@ -19,8 +19,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from robosoccer.agents.kick_q import KickLearner  # noqa: E402
-from robosoccer.agents.policy_files import POLICY_DIR, write_atomically  # noqa: E402
+from robosoccer.files import POLICY_DIR, write_atomically  # noqa: E402
+from robosoccer.learning.kick_q import KickLearner  # noqa: E402
 from robosoccer.train.kick_compare import compare_kicks, rows, summary  # noqa: E402
 
 SPOTS = ("penalty_mark", "centre")

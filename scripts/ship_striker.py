@@ -13,8 +13,8 @@ from pathlib import Path
 
 import yaml
 
-from robosoccer.agents.policy_files import POLICY_DIR, write_atomically
 from robosoccer.agents.striker_q import QStriker
+from robosoccer.files import POLICY_DIR, write_atomically
 
 
 def main(argv: list[str] | None = None) -> int:

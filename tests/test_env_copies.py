@@ -15,8 +15,8 @@ import pytest
 from robosoccer.config import KickEnvConfig
 from robosoccer.envs.kick import KickEnv
 from robosoccer.envs.penalty import PenaltyEnv
-from robosoccer.envs.wrappers import SingleAgentDuel
 from robosoccer.sim.world import World
+from robosoccer.single_agent import SingleAgentDuel
 
 
 def _clients(env) -> set[int]:

@@ -9,10 +9,10 @@ import pytest
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
 from robosoccer.agents.keeper_q import QKeeper
-from robosoccer.agents.kick_q import KickLearner
-from robosoccer.agents.policy_files import PolicyFileError
 from robosoccer.agents.striker_q import QStriker
 from robosoccer.config import DQNConfig
+from robosoccer.files import PolicyFileError
+from robosoccer.learning.kick_q import KickLearner
 from robosoccer.learning.qtable import QTable, QTableError
 
 REPO = Path(__file__).resolve().parents[1]

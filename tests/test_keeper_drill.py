@@ -8,10 +8,9 @@ import pytest
 from pettingzoo.test import parallel_api_test
 
 from robosoccer.agents.keeper_rules import RulesKeeper
-from robosoccer.envs.penalty_obs import OBSERVATION_SLICES
-from robosoccer.envs.skill_mode import KEEPER_ACTIONS
 from robosoccer.rules.shots import Shot, shot_list
 from robosoccer.sim.field import GOAL_LINE_X_M, PENALTY_MARK_X_M
+from robosoccer.spec import KEEPER_ACTIONS, OBSERVATION_SLICES
 from robosoccer.train.drill import STRIKER_IDLE, play_shot
 
 DRILL = {"action_mode": "skill", "shooter": "launcher", "reward_profile": "fossel2010"}

@@ -10,12 +10,12 @@ import pytest
 from robosoccer.agents.keeper_dqn import FEATURES, DQNKeeper, keeper_features
 from robosoccer.agents.keeper_q import QKeeper
 from robosoccer.agents.keeper_rules import ACTION, RulesKeeper
-from robosoccer.agents.policy_files import PolicyFileError
 from robosoccer.config import ConfigError, DQNConfig, FosselStateConfig, KeeperTrainConfig, validate
-from robosoccer.envs.skill_mode import KEEPER_ACTIONS, action_mask
+from robosoccer.files import PolicyFileError
 from robosoccer.learning.discretise import Buckets, FosselDiscretiser
 from robosoccer.learning.qtable import QTableError
 from robosoccer.rules.shots import Shot, ShotError, shot_list
+from robosoccer.spec import KEEPER_ACTIONS, action_mask
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 

@@ -4,9 +4,9 @@
 import numpy as np
 import pytest
 
-from robosoccer.agents.kick_q import N_KICK_ACTIONS, KickLearner
-from robosoccer.agents.policy_files import PolicyFileError
 from robosoccer.config import KickEnvConfig, KickLearnerConfig
+from robosoccer.files import PolicyFileError
+from robosoccer.learning.kick_q import N_KICK_ACTIONS, KickLearner
 from robosoccer.learning.qtable import QTable
 
 

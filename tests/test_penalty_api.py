@@ -10,7 +10,7 @@ from pettingzoo.test.state_test import state_test
 from pettingzoo.utils import parallel_to_aec
 
 from robosoccer import penalty_v0
-from robosoccer.envs.penalty_obs import OBSERVATION_FIELDS, STATE_FIELDS
+from robosoccer.spec import OBSERVATION_FIELDS, STATE_FIELDS
 
 
 def test_parallel_api(make_env):

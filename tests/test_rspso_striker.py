@@ -4,9 +4,9 @@ with RSPSO, and plays a duel to an outcome."""
 import numpy as np
 import pytest
 
-from robosoccer.agents.policy_files import POLICY_DIR
 from robosoccer.agents.registry import make_policy
 from robosoccer.agents.rspso_striker import RSPSOStriker, goal_frame
+from robosoccer.files import POLICY_DIR
 from robosoccer.rules.kick_model import KickModel
 from robosoccer.sim.scene import KEEPER, STRIKER
 

@@ -7,10 +7,10 @@ import pytest
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
 from robosoccer.agents.keeper_q import QKeeper
-from robosoccer.agents.policy_files import POLICY_DIR
 from robosoccer.agents.registry import make_policy
-from robosoccer.envs.skill_mode import action_mask
+from robosoccer.files import POLICY_DIR
 from robosoccer.rules.shots import shot_list
+from robosoccer.spec import action_mask
 from robosoccer.train.drill import play_shot
 
 SHIPPED = [("keeper_q", QKeeper, "keeper_q.npz"), ("keeper_dqn", DQNKeeper, "keeper_dqn.safetensors")]

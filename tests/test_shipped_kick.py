@@ -5,10 +5,10 @@ import json
 
 import numpy as np
 
-from robosoccer.agents.kick_q import KickLearner
-from robosoccer.agents.policy_files import POLICY_DIR
 from robosoccer.config import PenaltyEnvConfig
 from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.files import POLICY_DIR
+from robosoccer.learning.kick_q import KickLearner
 from robosoccer.sim.scene import KEEPER, STRIKER
 
 SHIPPED = POLICY_DIR / "kick_q.npz"

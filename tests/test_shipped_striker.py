@@ -5,9 +5,9 @@ import json
 
 import pytest
 
-from robosoccer.agents.policy_files import POLICY_DIR
 from robosoccer.agents.registry import make_policy
 from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.files import POLICY_DIR
 from robosoccer.match import play_duels
 from robosoccer.sim.scene import KEEPER, STRIKER
 

@@ -11,10 +11,11 @@ from pettingzoo.utils import parallel_to_aec
 
 from robosoccer import penalty_v0
 from robosoccer.envs.penalty import InvalidActionError
-from robosoccer.envs.skill_mode import KEEPER_ACTIONS, action_mask, approach_pose
+from robosoccer.rules.set_piece import approach_pose
 from robosoccer.sim.field import GOAL_LINE_X_M
 from robosoccer.sim.skills.base import LYING_LEFT, STANDING
 from robosoccer.sim.skills.kick import ball_position_for_kick
+from robosoccer.spec import KEEPER_ACTIONS, action_mask
 
 STILL = KEEPER_ACTIONS.index("stand_still")
 SKILL_MODULE = types.SimpleNamespace(

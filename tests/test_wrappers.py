@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-from robosoccer.envs.wrappers import SingleAgentDuel
+from robosoccer.single_agent import SingleAgentDuel
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -25,18 +25,18 @@ import torch
 from safetensors.torch import load_file
 
 from robosoccer import exact
-from robosoccer.agents.policy_files import (
+from robosoccer.config import DQNConfig
+from robosoccer.files import (
     PolicyFileError,
     card_section,
     read_policy_card,
     write_atomically,
     write_card,
 )
-from robosoccer.config import DQNConfig
 from robosoccer.learning import selection
 from robosoccer.learning.discretise import N_POSTURES, POSTURE_INDEX
+from robosoccer.spec import N_KEEPER_ACTIONS
 
-N_KEEPER_ACTIONS = 10
 STAND_STILL = 0
 FEATURES = (
     *(f"posture_{i}" for i in range(N_POSTURES)),

@@ -22,13 +22,13 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import PolicyFileError, card_section, read_policy_card, save_table
 from robosoccer.config import QLearnerConfig
+from robosoccer.files import PolicyFileError, card_section, read_policy_card, save_table
 from robosoccer.learning import selection
 from robosoccer.learning.discretise import FosselDiscretiser
 from robosoccer.learning.qtable import QTable, QTableError
+from robosoccer.spec import N_KEEPER_ACTIONS
 
-N_KEEPER_ACTIONS = 10  # robosoccer.envs.skill_mode.KEEPER_ACTIONS
 STAND_STILL = 0
 
 

@@ -23,24 +23,9 @@ import numpy as np
 
 from robosoccer.config import KeeperRulesConfig
 from robosoccer.sim.field import GOAL_INNER_WIDTH_M
+from robosoccer.spec import KEEPER_ACTIONS
 
-ACTION = {
-    name: i
-    for i, name in enumerate(
-        (
-            "stand_still",
-            "strafe_left",
-            "strafe_right",
-            "forward",
-            "backward",
-            "dive_left",
-            "dive_right",
-            "stand_up",
-            "roll_left",
-            "roll_right",
-        )
-    )
-}  # robosoccer.envs.skill_mode.KEEPER_ACTIONS order
+ACTION = {name: i for i, name in enumerate(KEEPER_ACTIONS)}
 WATCH, HOLD, CLEAR, RECOVER = "watch", "hold", "clear", "recover"
 
 

@@ -7,62 +7,61 @@ from dataclasses import dataclass
 
 from robosoccer.agents.base import Policy, RandomPolicy
 from robosoccer.agents.scripted import ScriptedStriker, StandingPolicy
-from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.errors import RobosoccerError
-from robosoccer.sim.scene import KEEPER, STRIKER
+from robosoccer.spec import KEEPER, STRIKER, DuelEnv
 
 
 @dataclass(frozen=True)
 class PolicyEntry:
-    make: Callable[[PenaltyEnv, str], Policy]
+    make: Callable[[DuelEnv, str], Policy]
     action_mode: str | None  # None: works in either mode
     roles: tuple[str, ...]
     description: str
 
 
-def _skill_striker(env: PenaltyEnv, agent: str) -> Policy:
+def _skill_striker(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.skill_scripted import ScriptedSkillStriker
 
     return ScriptedSkillStriker()
 
 
-def _skill_keeper(env: PenaltyEnv, agent: str) -> Policy:
+def _skill_keeper(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.skill_scripted import StillKeeper
 
     return StillKeeper()
 
 
-def _keeper_rules(env: PenaltyEnv, agent: str) -> Policy:
+def _keeper_rules(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.keeper_rules import RulesKeeper
 
     return RulesKeeper()
 
 
-def _keeper_q(env: PenaltyEnv, agent: str) -> Policy:
+def _keeper_q(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.keeper_q import QKeeper
-    from robosoccer.agents.policy_files import POLICY_DIR
+    from robosoccer.files import POLICY_DIR
 
     return QKeeper.load(POLICY_DIR / "keeper_q.npz")
 
 
-def _keeper_dqn(env: PenaltyEnv, agent: str) -> Policy:
+def _keeper_dqn(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.keeper_dqn import DQNKeeper
-    from robosoccer.agents.policy_files import POLICY_DIR
+    from robosoccer.files import POLICY_DIR
 
     return DQNKeeper.load(POLICY_DIR / "keeper_dqn.safetensors")
 
 
-def _rspso_striker(env: PenaltyEnv, agent: str) -> Policy:
-    from robosoccer.agents.policy_files import POLICY_DIR
+def _rspso_striker(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.rspso_striker import RSPSOStriker
+    from robosoccer.files import POLICY_DIR
     from robosoccer.rules.kick_model import KickModel
 
     return RSPSOStriker(KickModel.load(POLICY_DIR / "kick_model.json"))
 
 
-def _striker_q(env: PenaltyEnv, agent: str) -> Policy:
-    from robosoccer.agents.policy_files import POLICY_DIR
+def _striker_q(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.striker_q import QStriker
+    from robosoccer.files import POLICY_DIR
 
     return QStriker.load(POLICY_DIR / "striker_q.npz")
 
@@ -134,7 +133,7 @@ def action_mode_for(striker: str | Policy, keeper: str | Policy, default: str = 
     return modes.pop() if modes else default
 
 
-def make_policy(name: str, env: PenaltyEnv, agent: str) -> Policy:
+def make_policy(name: str, env: DuelEnv, agent: str) -> Policy:
     entry = _entry(name, agent)
     if entry.action_mode is not None and entry.action_mode != env.action_mode:
         raise UnknownPolicyError(

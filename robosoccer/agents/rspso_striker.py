@@ -22,30 +22,18 @@ from typing import Any
 import numpy as np
 
 from robosoccer import exact
-from robosoccer.agents.skill_scripted import observed
-from robosoccer.envs.skill_mode import aim_target_y
 from robosoccer.learning.rspso import RSPSO, RSPSOSettings
 from robosoccer.rules.aiming import KeeperReach, Target, best_target, direction_to, exit_y, sec_squared_objective
 from robosoccer.rules.kick_model import KickModel
+from robosoccer.rules.set_piece import aim_target_y, approach_torso_x
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
-from robosoccer.sim.skills.kick import ball_position_for_kick
+from robosoccer.spec import observed
 
 MISS_PENALTY = 10.0  # added when the predicted line crosses the goal line outside the mouth
 INFEASIBLE_PENALTY = 10.0  # added (plus 100 per metre short) when the striker would stand too close to the line
 STRIKER_CLEARANCE_M = 0.1  # the approach pose's torso stays this far in front of the goal line
 SLACK_WANTED_S = 0.2  # the ball should reach T this much before the keeper could
 FIRM_SHOT_WEIGHT = 0.01
-
-
-def approach_torso_x(ball_xy: np.ndarray, target_y: np.ndarray) -> np.ndarray:
-    """The x of the striker's torso in the approach pose for a left-foot kick at each goal-line point
-    ``target_y`` (``envs.skill_mode.approach_pose``, vectorised)."""
-    forward, left = ball_position_for_kick("left")
-    ys = np.asarray(target_y, dtype=np.float64)
-    bx, by = float(ball_xy[0]), float(ball_xy[1])
-    # math's functions, not numpy's array kernels (numpy picks those by the CPU: AVX-512 ones differ)
-    yaws = (math.atan2(y - by, GOAL_LINE_X_M - bx) for y in ys.reshape(-1).tolist())
-    return np.array([bx - (math.cos(yaw) * forward - math.sin(yaw) * left) for yaw in yaws]).reshape(ys.shape)
 
 
 def goal_frame(observation: np.ndarray) -> tuple[np.ndarray, float]:

@@ -1,6 +1,6 @@
 """Hand-written skill-mode policies: a striker that picks a spot and kicks, a keeper that waits and dives.
 
-Both read only their own observation and infos (see ``robosoccer.envs.penalty_obs``).
+Both read only their own observation and infos (laid out as ``robosoccer.spec.observation`` says).
 """
 
 from __future__ import annotations
@@ -9,13 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.envs.penalty_obs import OBSERVATION_SLICES
-from robosoccer.envs.skill_mode import KEEPER_ACTIONS
-
-
-def observed(observation: np.ndarray, name: str) -> np.ndarray:
-    """One named field of an observation vector."""
-    return observation[OBSERVATION_SLICES[name]]
+from robosoccer.spec import KEEPER_ACTIONS, observed
 
 
 class ScriptedSkillStriker:

@@ -18,9 +18,9 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import PolicyFileError, card_section, read_policy_card, save_table
 from robosoccer.agents.rspso_striker import goal_frame
 from robosoccer.config import StrikerQConfig
+from robosoccer.files import PolicyFileError, card_section, read_policy_card, save_table
 from robosoccer.learning import selection
 from robosoccer.learning.qtable import QTable
 from robosoccer.sim.field import GOAL_LINE_X_M

@@ -11,7 +11,7 @@ raise ``InvalidActionError`` before anything reaches PyBullet.
 
 One env step is one control step (``control_hz``, 60 by default): the targets are held for
 240 / control_hz physics steps, and the referee checks the ball after every one of them.
-Observations: see ``robosoccer.envs.penalty_obs.OBSERVATION_FIELDS``; the global ``state()``:
+Observations: see ``robosoccer.spec.observation.OBSERVATION_FIELDS``; the global ``state()``:
 ``STATE_FIELDS``. The keeper sees the ball through ``config.perception`` (``truth``, ``noisy`` or
 ``camera``, see ``robosoccer.perception.keeper_view``): with ``noisy`` and ``camera`` its observation's
 ball fields hold the perceived ball, and ``infos["keeper_0"]["ball"]`` always holds the estimate (speed,
@@ -38,26 +38,23 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from robosoccer.config import PenaltyEnvConfig, validate
-from robosoccer.envs import penalty_obs, skill_mode
+from robosoccer.envs import penalty_obs
+from robosoccer.envs.action_checks import InvalidActionError, check_agents
+from robosoccer.envs.action_modes import make_action_mode
 from robosoccer.envs.render import render_rgb
 from robosoccer.envs.starts import draw_start, end_rewards
-from robosoccer.errors import RobosoccerError
 from robosoccer.perception.keeper_view import BallEstimate, KeeperPerception
 from robosoccer.rules.referee import ABORTED, TIMEOUT, Referee
 from robosoccer.rules.shots import Shot
 from robosoccer.sim.field import BALL_RADIUS_M
-from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, clipped_action_to_pose
-from robosoccer.sim.scene import KEEPER, STRIKER, PenaltyScene
+from robosoccer.sim.nao import STAND_POSE_ARRAY
+from robosoccer.sim.scene import PenaltyScene
 from robosoccer.sim.skills.base import STANDING, posture
 from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld
+from robosoccer.spec.actions import AGENTS, KEEPER, OPPONENT, STRIKER
+from robosoccer.spec.observation import observation_space, state_space
 
-AGENTS = (STRIKER, KEEPER)
-OPPONENT = {STRIKER: KEEPER, KEEPER: STRIKER}
-
-
-class InvalidActionError(RobosoccerError, ValueError):
-    """An action that cannot be sent to the robot; the message names agent, expected and found."""
-
+__all__ = ["AGENTS", "OPPONENT", "InvalidActionError", "PenaltyEnv"]
 
 FAULT_DISTANCE_M = 20.0  # no body of a duel gets this far from the centre spot by physics
 FAULT_SPEED_MPS = 50.0  # nor does the ball (the hardest kick here is about 2.5 m/s)
@@ -98,22 +95,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.agents: list[str] = []
         self.substeps = PHYSICS_HZ // config.control_hz
         self.control_dt_s = 1.0 / config.control_hz
-        self._observation_space = penalty_obs.observation_space()
-        if self.action_mode == "joint":
-            joint_space = spaces.Box(-1.0, 1.0, shape=(len(ACTUATED_JOINTS),), dtype=np.float32)
-            self._action_spaces = {STRIKER: joint_space, KEEPER: joint_space}
-        else:
-            self._action_spaces = {
-                STRIKER: skill_mode.striker_action_space(),
-                KEEPER: skill_mode.keeper_action_space(),
-            }
-        # the Box actions' bounds as float64, the dtype actions are clipped in (no mixed-dtype ufunc calls)
-        self._box_bounds = {
-            agent: (space.low.astype(np.float64), space.high.astype(np.float64))
-            for agent, space in self._action_spaces.items()
-            if isinstance(space, spaces.Box)
-        }
-        self.state_space = penalty_obs.state_space()
+        self._observation_space = observation_space()
+        self.mode = make_action_mode(self.action_mode)  # the action mode as an object; action_mode its name
+        self.state_space = state_space()
         self._build_world()
         self.sample_every = config.control_hz // config.perception.sample_hz
         self.launcher = config.shooter == "launcher"
@@ -136,11 +120,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         config = self.config
         materials = config.physics.materials()
         self.scene = PenaltyScene(gui=self.render_mode == "human", materials=materials)
-        if self.action_mode == "skill":
-            self.keeper_skills = skill_mode.KeeperSkills(self.scene.robots[KEEPER], self.control_dt_s)
-            self.set_piece = skill_mode.StrikerSetPiece(
-                self.scene.robots[STRIKER], self.control_dt_s, config.kick_controller, config.learned_kick
-            )
+        self.mode.build(self.scene, self.control_dt_s, config)
         self.referee = Referee(self.scene.field.goal, config.referee, materials.carpet_deceleration_mps2)
         keeper = self.scene.robots[KEEPER]
         self.perception = KeeperPerception(config.perception, self.scene.client, keeper, self.scene.ball.body_id)
@@ -153,7 +133,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
 
     def action_space(self, agent: str) -> spaces.Space:
         self._check_agent_name(agent)
-        return self._action_spaces[agent]
+        return self.mode.spaces[agent]
 
     def _check_agent_name(self, agent: str) -> None:
         if agent not in AGENTS:
@@ -185,9 +165,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.cycles = 0
         self.outcome = None
         self.abort_reason = None
-        if self.action_mode == "skill":
-            self.keeper_skills.reset(STAND_POSE_ARRAY)
-            self.set_piece.reset(STAND_POSE_ARRAY)
+        self.mode.reset()
         self._accelerometer = {a: self._imu(a, sensed) for a in AGENTS}
         self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
         ball = self.perception.estimate(0.0, sensed.torso[KEEPER])
@@ -200,11 +178,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
     def step(self, actions: dict[str, Any]):
         if not self.agents:
             raise RuntimeError("step() called on a finished duel: call reset() first")
-        self._check_agents(actions)
-        if self.action_mode == "joint":
-            targets = {a: self._joint_targets(a, actions[a]) for a in self.agents}
-        else:
-            targets = self._skill_targets(actions)
+        check_agents(actions, self.agents)
+        targets = self.mode.targets(actions, self.scene, self.launcher)
         if self.launcher:
             targets[STRIKER] = STAND_POSE_ARRAY  # the striker stands aside; its action was only checked
         for agent, target in targets.items():
@@ -274,67 +249,6 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             )
         return outcome, (position, velocity)
 
-    def _check_agents(self, actions: dict[str, Any]) -> None:
-        if isinstance(actions, dict) and actions.keys() == set(self.agents):
-            return  # the usual case: one action for each agent still playing
-        if not isinstance(actions, dict):
-            raise InvalidActionError(f"actions must be a dict of agent name to action, got {type(actions).__name__}")
-        unknown = sorted(set(actions) - set(self.agents), key=str)
-        if unknown:
-            raise InvalidActionError(f"actions for unknown or finished agent(s) {unknown}, expected {self.agents}")
-        missing = [a for a in self.agents if a not in actions]
-        if missing:
-            raise InvalidActionError(f"no action for agent(s) {missing}, expected one for each of {self.agents}")
-
-    def _float_array(self, agent: str, action: Any) -> np.ndarray:
-        """A finite float array of the agent's Box shape, clipped to the Box."""
-        space = self._action_spaces[agent]
-        try:
-            array = np.asarray(action)
-        except (TypeError, ValueError) as error:
-            raise InvalidActionError(f"action for {agent!r} is not an array: {error}") from None
-        if array.dtype.kind != "f":
-            raise InvalidActionError(f"action for {agent!r} has dtype {array.dtype}, expected a float dtype (float32)")
-        if array.shape != space.shape:
-            raise InvalidActionError(f"action for {agent!r} has shape {array.shape}, expected {space.shape}")
-        if not np.logical_and.reduce(np.isfinite(array), axis=None):  # ndarray.all() has a Python wrapper
-            bad = np.flatnonzero(~np.isfinite(array)).tolist()
-            raise InvalidActionError(
-                f"action for {agent!r} has non-finite values at indices {bad}, expected finite values in "
-                f"[{space.low.min():g}, {space.high.max():g}]"
-            )
-        low, high = self._box_bounds[agent]
-        return np.minimum(np.maximum(array.astype(np.float64), low), high)  # np.clip, without its wrapper
-
-    def _joint_targets(self, agent: str, action: Any) -> np.ndarray:
-        return clipped_action_to_pose(self._float_array(agent, action))  # checked and clipped to [-1, 1]
-
-    def _discrete_index(self, agent: str, action: Any) -> int:
-        n = self._action_spaces[agent].n
-        try:
-            array = np.asarray(action)
-        except (TypeError, ValueError) as error:  # a ragged list, say
-            raise InvalidActionError(f"action for {agent!r} is not an integer: {error}") from None
-        if array.shape != () or array.dtype.kind not in "iu":
-            raise InvalidActionError(
-                f"action for {agent!r} is {action!r} (dtype {array.dtype}, shape {array.shape}), "
-                f"expected an integer in [0, {n})"
-            )
-        index = int(array)
-        if not 0 <= index < n:
-            raise InvalidActionError(f"action for {agent!r} is {index}, expected an integer in [0, {n})")
-        return index
-
-    def _skill_targets(self, actions: dict[str, Any]) -> dict[str, np.ndarray]:
-        # Validate both before either starts a motion, so a bad action changes nothing.
-        keeper_index = self._discrete_index(KEEPER, actions[KEEPER])
-        setup = self._float_array(STRIKER, actions[STRIKER])
-        targets = {KEEPER: self.keeper_skills.act(keeper_index)}
-        if not self.launcher:  # the ball's place matters only when the set-up is read
-            ball_xy = self.scene.ball.position()[:2] if self.set_piece.deciding else None
-            targets[STRIKER] = self.set_piece.act(setup, ball_xy)
-        return targets
-
     def _rewards(self, outcome: str | None) -> dict[str, float]:
         if outcome is None or outcome == ABORTED:  # an aborted duel scores for nobody
             self._reward_terms = {a: {"outcome": 0.0} for a in AGENTS}
@@ -353,7 +267,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         observation = penalty_obs.observe(
             self.scene, sensed, agent, OPPONENT[agent], self._accelerometer[agent], self._time_left()
         )
-        if agent == KEEPER and self.config.perception.mode != "truth":
+        if agent == KEEPER and self.perception.replaces_observed_ball:
             penalty_obs.put_perceived_ball(self.scene, sensed, observation, ball)
         return observation
 
@@ -365,8 +279,7 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             "fallen": robot.is_fallen(state=sensed.torso[agent]),
             "time_s": self.scene.time_s,
         }
-        if self.action_mode == "skill":
-            info.update(self.set_piece.info() if agent == STRIKER else self.keeper_skills.info(sensed.torso[KEEPER]))
+        info.update(self.mode.info(agent, sensed.torso[KEEPER]))
         if agent == KEEPER:
             info["ball"] = ball.as_info()
         elif self.shot is not None:

@@ -1,10 +1,6 @@
-"""Observation and state of the penalty duel: one table documents every field and gives its bounds.
-
-Egocentric quantities are expressed in the agent's *heading frame*: origin at its torso projected
-on the ground, x forward along the torso's heading, y to its left (z up). Values are clipped to the
-bounds below so that every observation lies in its space (a body flung far by a collision is the only
-way to reach them).
-"""
+"""Fills the duel's observations and global state from the world, laid out as ``robosoccer.spec.observation``
+says: one sensing read per control step (``sense``), each agent's vector from it (``observe``), the
+state, and the keeper's perceived ball written over the true one."""
 
 from __future__ import annotations
 
@@ -12,126 +8,13 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from gymnasium import spaces
 
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
-from robosoccer.sim.nao import ACTUATED_JOINTS, JOINTS, Nao, TorsoState
-from robosoccer.sim.scene import PenaltyScene
-
-_SPEC = {j.name: j for j in JOINTS}
-_JOINT_LOW = np.array([_SPEC[n].lower_rad for n in ACTUATED_JOINTS])
-_JOINT_HIGH = np.array([_SPEC[n].upper_rad for n in ACTUATED_JOINTS])
-N_JOINTS = len(ACTUATED_JOINTS)
-JOINT_SLACK_RAD = 0.2  # PyBullet's joint limits are soft: positions may overshoot a little
-MAX_JOINT_SPEED_RADPS = 30.0
-MAX_DISTANCE_M = 15.0
-MAX_SPEED_MPS = 30.0
-MAX_ANGULAR_SPEED_RADPS = 60.0
-MAX_ACCELERATION_MPS2 = 300.0
+from robosoccer.sim.nao import Nao, TorsoState
+from robosoccer.sim.scene import KEEPER, STRIKER, PenaltyScene
+from robosoccer.spec.observation import OBSERVATION_SLICES, observation_space, state_space
 
 _POST_X, _POST_Y = float(GOAL_LINE_X_M), float(GOAL_INNER_WIDTH_M / 2)  # the posts at (_POST_X, +-_POST_Y)
-
-
-@dataclass(frozen=True)
-class ObsField:
-    name: str
-    low: np.ndarray
-    high: np.ndarray
-    doc: str
-
-    @property
-    def size(self) -> int:
-        return len(self.low)
-
-
-def _field(name: str, size: int, low: float | np.ndarray, high: float | np.ndarray, doc: str) -> ObsField:
-    low_array = np.broadcast_to(low, size).astype(np.float64)
-    return ObsField(name, low_array, np.broadcast_to(high, size).astype(np.float64), doc)
-
-
-OBSERVATION_FIELDS: tuple[ObsField, ...] = (
-    _field(
-        "joint_position",
-        N_JOINTS,
-        _JOINT_LOW - JOINT_SLACK_RAD,
-        _JOINT_HIGH + JOINT_SLACK_RAD,
-        "own joint angles (rad), ACTUATED_JOINTS order",
-    ),
-    _field("joint_velocity", N_JOINTS, -MAX_JOINT_SPEED_RADPS, MAX_JOINT_SPEED_RADPS, "own joint speeds (rad/s)"),
-    _field("torso_height", 1, -1.0, 3.0, "torso origin above the ground (m)"),
-    _field("torso_rpy", 3, -math.pi, math.pi, "torso roll, pitch, yaw in the field frame (rad)"),
-    _field("gyro", 3, -MAX_ANGULAR_SPEED_RADPS, MAX_ANGULAR_SPEED_RADPS, "torso angular velocity, torso frame (rad/s)"),
-    _field(
-        "accelerometer",
-        3,
-        -MAX_ACCELERATION_MPS2,
-        MAX_ACCELERATION_MPS2,
-        "torso proper acceleration incl. gravity, torso frame (m/s^2)",
-    ),
-    _field("foot_contact", 2, 0.0, 1.0, "left, right sole touching the ground (0/1)"),
-    _field("ball_position", 3, -MAX_DISTANCE_M, MAX_DISTANCE_M, "ball centre, heading frame (m)"),
-    _field("ball_velocity", 3, -MAX_SPEED_MPS, MAX_SPEED_MPS, "ball velocity, heading frame (m/s)"),
-    _field(
-        "goal_posts",
-        4,
-        -MAX_DISTANCE_M,
-        MAX_DISTANCE_M,
-        "the goal posts at +y then at -y of the duel's goal, x y each, heading frame (m)",
-    ),
-    _field(
-        "opponent_pose",
-        3,
-        np.array([-MAX_DISTANCE_M, -MAX_DISTANCE_M, -math.pi]),
-        np.array([MAX_DISTANCE_M, MAX_DISTANCE_M, math.pi]),
-        "opponent torso x, y (heading frame, m) and its heading relative to ours (rad)",
-    ),
-    _field("time_left", 1, 0.0, 1.0, "fraction of the duel's time limit still to play"),
-)
-
-
-def _slices(fields: tuple[ObsField, ...]) -> dict[str, slice]:
-    slices, start = {}, 0
-    for f in fields:
-        slices[f.name] = slice(start, start + f.size)
-        start += f.size
-    return slices
-
-
-OBSERVATION_SLICES: dict[str, slice] = _slices(OBSERVATION_FIELDS)  # field name -> its place in the vector
-
-_STATE_ROBOT_FIELDS = (
-    ("base_position", 3, -MAX_DISTANCE_M, MAX_DISTANCE_M),
-    ("base_quaternion", 4, -1.0, 1.0),
-    ("base_linear_velocity", 3, -MAX_SPEED_MPS, MAX_SPEED_MPS),
-    ("base_angular_velocity", 3, -MAX_ANGULAR_SPEED_RADPS, MAX_ANGULAR_SPEED_RADPS),
-    ("joint_position", N_JOINTS, _JOINT_LOW - JOINT_SLACK_RAD, _JOINT_HIGH + JOINT_SLACK_RAD),
-    ("joint_velocity", N_JOINTS, -MAX_JOINT_SPEED_RADPS, MAX_JOINT_SPEED_RADPS),
-)
-STATE_FIELDS: tuple[ObsField, ...] = (
-    _field("ball_position", 3, -MAX_DISTANCE_M, MAX_DISTANCE_M, "ball centre, field frame (m)"),
-    _field("ball_velocity", 3, -MAX_SPEED_MPS, MAX_SPEED_MPS, "ball velocity, field frame (m/s)"),
-    *(
-        _field(f"{agent}.{name}", size, low, high, "field frame")
-        for agent in ("striker_0", "keeper_0")
-        for name, size, low, high in _STATE_ROBOT_FIELDS
-    ),
-    _field("time_left", 1, 0.0, 1.0, "fraction of the duel's time limit still to play"),
-)
-
-
-def _box(fields: tuple[ObsField, ...]) -> spaces.Box:
-    low = np.concatenate([f.low for f in fields]).astype(np.float32)
-    high = np.concatenate([f.high for f in fields]).astype(np.float32)
-    return spaces.Box(low, high, dtype=np.float32)
-
-
-def observation_space() -> spaces.Box:
-    return _box(OBSERVATION_FIELDS)
-
-
-def state_space() -> spaces.Box:
-    return _box(STATE_FIELDS)
-
 
 _OBS_LOW = observation_space().low
 _OBS_HIGH = observation_space().high
@@ -225,7 +108,7 @@ def global_state(scene: PenaltyScene, time_left: float) -> np.ndarray:
     """The global state as a float32 vector laid out as STATE_FIELDS (field frame)."""
     client = scene.client
     parts: list = [scene.ball.position(), scene.ball.velocity()]
-    for agent in ("striker_0", "keeper_0"):
+    for agent in (STRIKER, KEEPER):
         robot = scene.robots[agent]
         position, quaternion = client.getBasePositionAndOrientation(robot.body_id)
         linear, angular = client.getBaseVelocity(robot.body_id)
@@ -240,7 +123,7 @@ def put_perceived_ball(scene: PenaltyScene, sensed: Sensed, observation: np.ndar
     """Overwrite the ball fields of a keeper's observation with what its perception believes
     (``robosoccer.perception.keeper_view.BallEstimate``): the last sighting and the two-sample velocity,
     in the keeper's heading frame, the ball on the ground."""
-    keeper = sensed.torso["keeper_0"]
+    keeper = sensed.torso[KEEPER]
     tx, ty, _ = keeper.position
     yaw = keeper.rpy[2]
     c, s = math.cos(yaw), math.sin(yaw)

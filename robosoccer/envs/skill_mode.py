@@ -21,31 +21,18 @@ ball can). After the kick the striker holds the ready pose and its actions are i
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import numpy as np
-from gymnasium import spaces
 
-from robosoccer.sim.field import GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
+from robosoccer.envs.kick_controllers import make_kick_controller
+from robosoccer.rules.set_piece import approach_pose
 from robosoccer.sim.motions import Keyframe, Motion, MotionPlayer
 from robosoccer.sim.nao import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao, TorsoState
-from robosoccer.sim.skills.base import STANDING, posture
-from robosoccer.sim.skills.kick import ball_position_for_kick
+from robosoccer.sim.skills.base import posture
 from robosoccer.sim.skills.registry import SKILLS
+from robosoccer.spec.actions import KEEPER_ACTIONS, action_mask
 
-KEEPER_ACTIONS = (
-    "stand_still",
-    "strafe_left",
-    "strafe_right",
-    "forward",
-    "backward",
-    "dive_left",
-    "dive_right",
-    "stand_up",
-    "roll_left",
-    "roll_right",
-)
 # Fossel's actions -> our skills (the keeper faces +x, so "forward" is a step towards the striker).
 KEEPER_SKILL = {
     "strafe_left": "strafe_left",
@@ -58,28 +45,9 @@ KEEPER_SKILL = {
     "roll_left": "roll_left",
     "roll_right": "roll_right",
 }
-STANDING_ONLY = {"strafe_left", "strafe_right", "forward", "backward", "dive_left", "dive_right"}
-LYING_ONLY = {"stand_up", "roll_left", "roll_right"}
 STAND_STILL_S = 0.25  # how long "stand still" holds before the keeper decides again
 KICK_CONTROLLERS = ("scripted", "learned")
 STRIKER_SETUP_FIELDS = ("aim", "height", "power")
-
-
-def keeper_action_space() -> spaces.Discrete:
-    return spaces.Discrete(len(KEEPER_ACTIONS))
-
-
-def striker_action_space() -> spaces.Box:
-    return spaces.Box(np.array([-1.0, 0.0, 0.0], np.float32), np.array([1.0, 1.0, 1.0], np.float32), dtype=np.float32)
-
-
-def action_mask(current_posture: str) -> np.ndarray:
-    standing = current_posture == STANDING
-    allowed = [
-        name == "stand_still" or (name in STANDING_ONLY and standing) or (name in LYING_ONLY and not standing)
-        for name in KEEPER_ACTIONS
-    ]
-    return np.array(allowed, dtype=np.int8)
 
 
 def _hold(targets: np.ndarray, seconds: float) -> Motion:
@@ -146,47 +114,16 @@ class KeeperSkills:
         }
 
 
-def aim_target_y(aim: float) -> float:
-    """The target's y across the goal mouth for an aim in [-1, 1] (the posts' inner edges at the ends)."""
-    return float(aim) * GOAL_INNER_WIDTH_M / 2
-
-
-def approach_pose(
-    ball_xy: np.ndarray, aim: float, ball_offset: tuple[float, float] | None = None
-) -> tuple[float, float, float]:
-    """Where the striker stands for a left-foot kick towards the aimed point: (x, y, yaw). The ball
-    lies at ``ball_offset`` (forward, left) in its frame, by default where kick_left expects it."""
-    target = np.array([GOAL_LINE_X_M, aim_target_y(aim)])
-    direction = target - ball_xy
-    yaw = math.atan2(direction[1], direction[0])
-    ball_forward, ball_left = ball_offset or ball_position_for_kick("left")
-    c, s = math.cos(yaw), math.sin(yaw)
-    # The ball lies at (ball_forward, ball_left) in the robot's frame: solve for the torso position.
-    x = ball_xy[0] - (c * ball_forward - s * ball_left)
-    y = ball_xy[1] - (s * ball_forward + c * ball_left)
-    return x, y, yaw
-
-
 class StrikerSetPiece:
     """Reads the set-up at the first step, places the striker, then plays the kick to its end."""
 
     def __init__(self, robot: Nao, control_dt_s: float, kick_controller: str, learned_kick: str = "kick_q") -> None:
-        if kick_controller not in KICK_CONTROLLERS:
-            raise ValueError(f"kick_controller must be one of {KICK_CONTROLLERS}, got {kick_controller!r}")
         self.robot = robot
-        self.dt = control_dt_s
-        self.kick_controller = kick_controller
-        self.learned = None
-        if kick_controller == "learned":
-            from robosoccer.envs.learned_kick import LearnedKick
-
-            self.learned = LearnedKick.load(learned_kick, control_dt_s)
-        self.player = MotionPlayer()
+        self.kick = make_kick_controller(kick_controller, control_dt_s, learned_kick)
         self.setup: dict[str, float] | None = None
         self.targets = robot.joint_positions()
 
     def reset(self, targets: np.ndarray) -> None:
-        self.player = MotionPlayer()
         self.setup = None
         self.targets = np.asarray(targets, dtype=np.float64).copy()
 
@@ -201,23 +138,16 @@ class StrikerSetPiece:
                 raise ValueError("the striker's set-up step needs the ball's position")
             aim, height, power = (float(v) for v in setup)
             self.setup = {"aim": aim, "height": height, "power": power}
-            offset = self.learned.ball_offset if self.learned is not None else None
-            x, y, yaw = approach_pose(ball_xy, aim, offset)
+            x, y, yaw = approach_pose(ball_xy, aim, self.kick.ball_offset)
             self.robot.reset((x, y, 0.0), yaw, self.targets)
-            if self.learned is not None:
-                self.learned.start(self.targets)
-            else:
-                self.player.start(SKILLS["kick_left"].build(power=power), self.targets)
-        if self.learned is not None:
-            if not self.learned.done:
-                self.targets = self.learned.step(self.robot)
-        elif not self.player.done:
-            self.targets = self.player.step(self.dt)
+            self.kick.start(self.targets, power)
+        if not self.kick.done:
+            self.targets = self.kick.step(self.robot)
         return self.targets
 
     @property
     def kicking(self) -> bool:
-        return not (self.learned.done if self.learned is not None else self.player.done)
+        return self.setup is not None and not self.kick.done
 
     def info(self) -> dict[str, Any]:
-        return {"deciding": self.deciding, "setup": self.setup, "kicking": self.setup is not None and self.kicking}
+        return {"deciding": self.deciding, "setup": self.setup, "kicking": self.kicking}

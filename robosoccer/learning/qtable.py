@@ -8,14 +8,13 @@ Files are ``.npz`` without pickle: states as an int array, values and visits as 
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
 import numpy as np
 
 from robosoccer.errors import RobosoccerError
+from robosoccer.files import replacing
 
 State = tuple[int, ...]
 ALPHA_SCHEDULES = ("constant", "decreasing")
@@ -133,17 +132,8 @@ class QTable:
             "settings": np.array([self.alpha, self.gamma], dtype=np.float64),
             "alpha_schedule": np.array(self.alpha_schedule),
         }
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp.npz")
-        os.close(fd)
-        umask = os.umask(0)  # mkstemp makes the file owner-only: give it a new file's usual mode
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)
-        try:
+        with replacing(path, suffix=".tmp.npz") as tmp:
             np.savez(tmp, **arrays)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
 
     @classmethod
     def load(cls, path: str | Path, n_actions: int | None = None) -> QTable:

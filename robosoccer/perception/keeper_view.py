@@ -1,17 +1,15 @@
-"""The keeper's view of the ball, chosen by ``PerceptionConfig.mode``: ``truth`` (the simulator's ball),
-``noisy`` (``robosoccer.perception.noisy``) or ``camera`` (``robosoccer.perception.camera``).
+"""The keeper's view of the ball: its sightings over time and what it believes from them.
 
-Every ``1 / sample_hz`` s the keeper takes a sighting: the ball's distance and bearing from its torso
-(or nothing: a dropped frame, or the ball out of view). Sightings are placed on the field with the
-keeper's own pose (we assume it knows where it stands, as a localised SPL robot does), so the two
-samples of eq. 1-5 stay comparable while the keeper moves. The ball's path comes from the newest
+Every ``1 / sample_hz`` s the keeper takes a sighting through its sight (``perception.sights``: truth,
+noisy or camera, chosen once by ``PerceptionConfig.mode``), a point on the field or nothing. Sightings
+are placed on the field with the keeper's own pose, so the two samples of eq. 1-5 stay comparable while
+the keeper moves. The ball's path comes from the newest
 sighting and the newest one at least ``track_baseline_s`` older (a longer baseline averages noise,
 a shorter one reacts faster); the impact point is where that path crosses the goal line.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,7 +17,7 @@ import numpy as np
 
 from robosoccer.config import PerceptionConfig
 from robosoccer.perception.ball_track import track_points
-from robosoccer.perception.noisy import NoiseModel
+from robosoccer.perception.sights import CameraSight, make_sight
 from robosoccer.sim.field import GOAL_LINE_X_M, PENALTY_MARK_X_M
 from robosoccer.sim.nao import Nao, TorsoState
 
@@ -80,21 +78,23 @@ class KeeperPerception:
         self.settings = settings
         self.client = client
         self.robot = robot
-        self.ball_body_id = ball_body_id
-        self.noise = NoiseModel(settings.noisy)
-        self.camera = None
-        if settings.mode == "camera":
-            from robosoccer.perception.camera import HeadCamera  # renders: only loaded when asked for
-
-            self.camera = HeadCamera(client, robot, settings.camera.width_px, settings.camera.height_px, ball_body_id)
+        self.sight = make_sight(settings, client, robot, ball_body_id)
         self.history: list[Seen] = []
         self.last_sample_seen = False
+
+    @property
+    def replaces_observed_ball(self) -> bool:
+        return self.sight.replaces_observed_ball
+
+    @property
+    def camera(self):
+        """The head camera of a ``camera`` sight (None otherwise)."""
+        return self.sight.camera if isinstance(self.sight, CameraSight) else None
 
     def reset(self) -> None:
         self.history = []
         self.last_sample_seen = False
-        if self.camera is not None:
-            self.camera.reset()
+        self.sight.reset()
 
     def _keeper_pose(self, keeper: TorsoState | None) -> tuple[np.ndarray, float]:
         if keeper:
@@ -102,30 +102,9 @@ class KeeperPerception:
         torso, quaternion = self.robot.torso_frame()
         return np.asarray(torso[:2]), self.client.getEulerFromQuaternion(quaternion)[2]
 
-    def _sight(self, time_s: float, rng: np.random.Generator, keeper: TorsoState | None) -> tuple[float, float] | None:
-        """The ball's field position as the keeper sees it now, or None."""
-        if self.settings.mode == "truth":
-            x, y, _ = self.client.getBasePositionAndOrientation(self.ball_body_id)[0]
-            return float(x), float(y)
-        keeper_xy, heading = self._keeper_pose(keeper)
-        if self.camera is not None:
-            sighting = self.camera.sight(time_s)
-        else:
-            ball = np.asarray(self.client.getBasePositionAndOrientation(self.ball_body_id)[0][:2])
-            offset = ball - keeper_xy
-            bearing = math.atan2(offset[1], offset[0]) - heading
-            sighting = self.noise.sight(time_s, float(np.hypot(*offset)), bearing, rng)
-        if sighting is None:
-            return None
-        angle = heading + sighting.angle_rad
-        return (
-            float(keeper_xy[0] + sighting.distance_m * math.cos(angle)),
-            float(keeper_xy[1] + sighting.distance_m * math.sin(angle)),
-        )
-
     def sample(self, time_s: float, rng: np.random.Generator, keeper: TorsoState | None = None) -> None:
         """Take one sighting (call every 1 / sample_hz s). ``keeper``: the keeper's torso now, if already read."""
-        seen = self._sight(time_s, rng, keeper)
+        seen = self.sight.see(time_s, rng, lambda: self._keeper_pose(keeper))
         self.last_sample_seen = seen is not None
         if seen is not None:
             self.history.append(Seen(time_s, seen))

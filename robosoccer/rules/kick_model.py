@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from robosoccer.agents.policy_files import PolicyFileError, write_atomically
+from robosoccer.files import PolicyFileError, write_atomically
 
 
 class KickModelError(PolicyFileError):

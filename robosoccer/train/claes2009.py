@@ -31,8 +31,8 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import Claes2009Config, KickTrainConfig, validate
+from robosoccer.files import write_atomically
 from robosoccer.learning.replications import mean_interval
 from robosoccer.train.drill import episode_seed
 from robosoccer.train.plots import moving_average

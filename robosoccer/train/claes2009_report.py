@@ -247,7 +247,7 @@ def markdown(
 def write_report(
     config: Claes2009Config, out: Path, summary: dict[str, Any], timings: list[dict[str, Any]], command: str
 ) -> Path:
-    from robosoccer.agents.policy_files import write_atomically
+    from robosoccer.files import write_atomically
 
     figure_list = figures(config, summary, out)
     path = out / "report.md"

@@ -18,11 +18,11 @@ from typing import Any
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
 from robosoccer.agents.keeper_q import QKeeper
-from robosoccer.agents.policy_files import PolicyFileError, card_path
 from robosoccer.agents.registry import make_policy
 from robosoccer.agents.striker_q import QStriker
 from robosoccer.config import PenaltyEnvConfig
 from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.files import PolicyFileError, card_path
 from robosoccer.match import play_duel
 from robosoccer.rules.referee import GOAL
 from robosoccer.sim.scene import KEEPER, STRIKER

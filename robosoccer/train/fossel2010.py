@@ -27,8 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import Fossel2010Config, KeeperTrainConfig, validate
+from robosoccer.files import write_atomically
 from robosoccer.train.pool import WorkerPool
 from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval

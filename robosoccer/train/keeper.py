@@ -22,9 +22,9 @@ from pathlib import Path
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
 from robosoccer.agents.keeper_q import QKeeper
-from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import KeeperTrainConfig
 from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.files import write_atomically
 from robosoccer.rules.shots import draw_shot, shot_rng
 from robosoccer.train.drill import ShotResult, play_shot
 from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint

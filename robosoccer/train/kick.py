@@ -32,10 +32,10 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.kick_q import KickEpisode, KickLearner
-from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import KickTrainConfig
 from robosoccer.envs.kick import TERMS, KickEnv
+from robosoccer.files import write_atomically
+from robosoccer.learning.kick_q import KickEpisode, KickLearner
 from robosoccer.learning.qtable import QTable, QTableError
 from robosoccer.train.drill import episode_seed
 from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint

@@ -17,15 +17,14 @@ from typing import Any
 import numpy as np
 
 from robosoccer.config import KickEnvConfig
+from robosoccer.envs.kick_controllers import KickController, LearnedKick, ScriptedKick
 from robosoccer.envs.kick_scene import BALANCE_HZ, KickScene
-from robosoccer.envs.learned_kick import LearnedKick
 from robosoccer.sim.field import GOAL_LINE_X_M
-from robosoccer.sim.motions import MotionPlayer
-from robosoccer.sim.skills.kick import build_kick
 from robosoccer.sim.world import PHYSICS_HZ
+from robosoccer.spec import KICK_CONTROLLERS
 from robosoccer.train.drill import episode_seed
 
-CONTROLLERS = ("scripted", "learned")
+CONTROLLERS = KICK_CONTROLLERS
 
 
 @dataclass(frozen=True)
@@ -39,26 +38,20 @@ class KickTrial:
     direction_error_deg: float
 
 
-def _play(scene: KickScene, controller: str, learned: LearnedKick | None, trial_seed: int) -> tuple[bool, str]:
+def _play(scene: KickScene, kick: KickController, trial_seed: int) -> tuple[bool, str]:
     rng = np.random.default_rng(trial_seed)
     pose = scene.place(rng)
     robot = scene.robot
     substeps = PHYSICS_HZ // BALANCE_HZ
     fall_tilt = math.radians(scene.config.fall_tilt_deg)
-    if controller == "scripted":
-        player = MotionPlayer()
-        player.start(build_kick("left", 1.0), pose)
-        step, done = (lambda: player.step(1.0 / BALANCE_HZ)), (lambda: player.done)
-    else:
-        learned.start(pose, seed=trial_seed)
-        step, done = (lambda: learned.step(robot)), (lambda: learned.done)
+    kick.start(pose, 1.0, seed=trial_seed)
     fell = False
     hold_steps = round(scene.config.hold_s * BALANCE_HZ)
-    while not done() or hold_steps > 0:
-        if done():
+    while not kick.done or hold_steps > 0:
+        if kick.done:
             hold_steps -= 1
         else:
-            robot.set_targets(step())
+            robot.set_targets(kick.step(robot))
         for _ in range(substeps):
             scene.step()
         if robot.torso_tilt_rad() > fall_tilt:
@@ -82,12 +75,13 @@ def compare_kicks(
     settings = learned.learner.env_settings.model_dump()
     config = KickEnvConfig(**{**settings, "ball_spot": ball_spot, "pose_noise_rad": pose_noise_rad})
     scene = KickScene(config)
+    kicks: dict[str, KickController] = {"scripted": ScriptedKick(1.0 / BALANCE_HZ), "learned": learned}
     results = []
     try:
         for trial in tqdm(range(trials), desc="kicks", unit="trial", disable=not progress):
             trial_seed = episode_seed(seed, trial)
             for controller in CONTROLLERS:
-                fell, outcome = _play(scene, controller, learned, trial_seed)
+                fell, outcome = _play(scene, kicks[controller], trial_seed)
                 travel = scene.ball.position()[:2] - np.array(scene.ball_start_xy)
                 heading = math.atan2(-scene.ball_start_xy[1], GOAL_LINE_X_M - scene.ball_start_xy[0])  # goal centre
                 error = math.degrees(math.remainder(math.atan2(travel[1], travel[0]) - heading, 2 * math.pi))

@@ -29,8 +29,8 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import Rspso2020Config, validate
+from robosoccer.files import write_atomically
 from robosoccer.train.pool import WorkerPool
 from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
 from robosoccer.train.stats import wilson_interval
@@ -126,8 +126,8 @@ def run_job(job: Job) -> str:
 
 # --- the duels ---------------------------------------------------------------------------------------
 def make_striker(config: Rspso2020Config, use_keeper: bool):
-    from robosoccer.agents.policy_files import POLICY_DIR
     from robosoccer.agents.rspso_striker import RSPSOStriker
+    from robosoccer.files import POLICY_DIR
     from robosoccer.learning.rspso import RSPSOSettings
     from robosoccer.rules.kick_model import KickModel
 
@@ -146,9 +146,9 @@ def play_duels(
 ) -> list[dict[str, Any]]:
     from robosoccer.agents.keeper_rules import RulesKeeper
     from robosoccer.envs.penalty import PenaltyEnv
-    from robosoccer.envs.skill_mode import KEEPER_ACTIONS
     from robosoccer.sim.field import GOAL_LINE_X_M
     from robosoccer.sim.scene import KEEPER, STRIKER
+    from robosoccer.spec import KEEPER_ACTIONS
 
     distance = config.distances_m[distance_index]
     striker = make_striker(config, use_keeper=opponent != "empty")

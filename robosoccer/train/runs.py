@@ -17,8 +17,8 @@ from typing import Any
 
 import yaml
 
-from robosoccer.agents.policy_files import write_atomically
 from robosoccer.errors import RobosoccerError
+from robosoccer.files import write_atomically
 
 
 class RunDirError(RobosoccerError, ValueError):

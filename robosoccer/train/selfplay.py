@@ -31,9 +31,9 @@ from typing import Any
 import numpy as np
 import yaml
 
-from robosoccer.agents.policy_files import POLICY_DIR, write_atomically
 from robosoccer.agents.registry import POLICIES
 from robosoccer.config import SelfPlayConfig
+from robosoccer.files import POLICY_DIR, write_atomically
 from robosoccer.train.backends import LocalBackend, RayBackend
 from robosoccer.train.duel_jobs import LEARNERS, SUFFIX, DuelJob, close_envs, learner_spec, run_duel_job
 from robosoccer.train.league import ROLES, League, Member

@@ -15,7 +15,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from robosoccer.agents.policy_files import write_atomically
+from robosoccer.files import write_atomically
 from robosoccer.train.duel_jobs import run_duel_job
 from robosoccer.train.plots import _pyplot, save_figure
 from robosoccer.train.stats import wilson_interval

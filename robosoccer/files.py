@@ -1,8 +1,12 @@
-"""Trained policy files and their JSON cards: what a shipped policy is, how it was trained, how it did.
+"""Files that a crash must not leave half written, and the trained policies' files.
 
-A policy ``NAME`` is two files side by side: the weights (``NAME.npz`` Q-table or
-``NAME.safetensors`` network, neither can carry code) and ``NAME.json``, its card. Both are written
-atomically (a temporary file, then a rename), so a crash never leaves half a file.
+Every file robosoccer writes for later (policies, cards, run states, reports' JSON) goes through
+``replacing``: written to a temporary file beside it, then renamed over it, so a reader sees the old
+file or the new one, never a part.
+
+A trained policy ``NAME`` is two files side by side: the weights (``NAME.npz`` Q-table or
+``NAME.safetensors`` network, neither can carry code) and ``NAME.json``, its card: what the policy is,
+how it was trained, how it did.
 """
 
 from __future__ import annotations
@@ -10,6 +14,8 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -31,18 +37,27 @@ def readable_by_all(path: str | Path) -> None:
     os.chmod(path, 0o666 & ~umask)
 
 
-def write_atomically(path: Path, data: bytes) -> None:
+@contextmanager
+def replacing(path: str | Path, suffix: str = ".tmp") -> Iterator[Path]:
+    """A temporary path beside ``path`` to write to; renamed over ``path`` when the block ends, removed if
+    it raises. ``suffix`` is the temporary file's ending (numpy's savez wants ``.npz``)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
+    fd, name = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=suffix)
+    os.close(fd)
+    tmp = Path(name)
     readable_by_all(tmp)
     try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(data)
+        yield tmp
         os.replace(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
+
+
+def write_atomically(path: str | Path, data: bytes) -> None:
+    with replacing(path) as tmp:
+        tmp.write_bytes(data)
 
 
 def card_path(weights_path: str | Path) -> Path:

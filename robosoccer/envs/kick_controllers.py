@@ -1,28 +1,77 @@
-"""The learned kick as a kick controller: a trained ``kick_q`` table replayed greedily on a robot.
+"""The striker's kick controllers, chosen once by the env's ``kick_controller``: ``scripted`` (the
+``kick_left`` motion at the set-up's power) or ``learned`` (a trained ``kick_q`` table).
 
-It plays what ``robosoccer/Kick-v0`` trained it on, with that env's settings from the policy's card:
-the first ``balance_keyframes`` keyframes of kick_left (the weight onto the right foot), then
-``learner_steps`` decisions at ``decision_hz``, each reading the left leg's five measured angles into
-buckets, picking the greedy supported move for (buckets, t) and adding it to the commanded angles;
+Both keep one protocol: ``start(targets, power, seed)`` when the striker stands at its approach pose,
+then ``step(robot)`` for the joint targets of each control step until ``done``; ``ball_offset`` is
+where the ball must lie, (forward, left) of the torso, or None for kick_left's own spot.
+
+The learned kick plays what ``robosoccer/Kick-v0`` trained it on, with that env's settings from the
+policy's card: the first ``balance_keyframes`` keyframes of kick_left (the weight onto the right foot),
+then ``learner_steps`` decisions at ``decision_hz``, each reading the left leg's five measured angles
+into buckets, picking the greedy supported move for (buckets, t) and adding it to the commanded angles;
 then the targets hold. A state the table never saw has all moves tied and one is drawn at random from
-a Generator seeded at ``start`` (so a replay is repeatable).
-
-The robot must stand where the kick was learned relative to the ball: ``ball_offset`` gives it
-(forward, left) of the torso, from the card's ``robot_behind_m`` and ``robot_right_m``.
+a Generator seeded at ``start`` (so a replay is repeatable). It was learned at full power and does not
+use ``power``. The robot stands where the kick was learned relative to the ball: ``ball_offset`` from
+the card's ``robot_behind_m`` and ``robot_right_m``.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 
-from robosoccer.agents.kick_q import KickLearner
-from robosoccer.agents.policy_files import POLICY_DIR, PolicyFileError
 from robosoccer.envs.kick_scene import LEG, balance_motion
+from robosoccer.files import POLICY_DIR, PolicyFileError
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, JointBuckets
+from robosoccer.learning.kick_q import KickLearner
 from robosoccer.sim.motions import MotionPlayer
 from robosoccer.sim.nao import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao
+from robosoccer.sim.skills.kick import build_kick
+from robosoccer.spec.actions import KICK_CONTROLLERS
+
+
+class KickController(Protocol):
+    name: str  # one of spec.actions.KICK_CONTROLLERS
+    ball_offset: tuple[float, float] | None
+
+    def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None: ...
+
+    @property
+    def done(self) -> bool: ...
+
+    def step(self, robot: Nao) -> np.ndarray: ...
+
+
+class ScriptedKick:
+    """kick_left, its swing scaled by ``power``."""
+
+    name = "scripted"
+    ball_offset = None
+
+    def __init__(self, control_dt_s: float) -> None:
+        self.dt = control_dt_s
+        self.player = MotionPlayer()
+
+    def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None:
+        self.player.start(build_kick("left", power), targets)
+
+    @property
+    def done(self) -> bool:
+        return self.player.done
+
+    def step(self, robot: Nao) -> np.ndarray:
+        return self.player.step(self.dt)
+
+
+def make_kick_controller(name: str, control_dt_s: float, learned_kick: str = "kick_q") -> KickController:
+    """``learned_kick``: the learned kick's policy name or ``.npz`` path."""
+    if name == "scripted":
+        return ScriptedKick(control_dt_s)
+    if name == "learned":
+        return LearnedKick.load(learned_kick, control_dt_s)
+    raise ValueError(f"kick_controller must be one of {KICK_CONTROLLERS}, got {name!r}")
 
 
 def learned_kick_path(name_or_path: str) -> Path:
@@ -33,6 +82,8 @@ def learned_kick_path(name_or_path: str) -> Path:
 
 
 class LearnedKick:
+    name = "learned"
+
     def __init__(self, learner: KickLearner, control_dt_s: float) -> None:
         env = learner.env_settings
         control_hz = round(1.0 / control_dt_s)
@@ -56,7 +107,7 @@ class LearnedKick:
     def load(cls, name_or_path: str, control_dt_s: float) -> LearnedKick:
         return cls(KickLearner.load(learned_kick_path(name_or_path)), control_dt_s)
 
-    def start(self, targets: np.ndarray, seed: int = 0) -> None:
+    def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None:
         self.player.start(self.balance, targets)
         self.targets = np.asarray(targets, dtype=np.float64).copy()
         self.rng = np.random.default_rng(seed)

@@ -22,8 +22,8 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.agents.policy_files import PolicyFileError, card_section, read_policy_card, save_table
 from robosoccer.config import KickEnvConfig, KickLearnerConfig
+from robosoccer.files import PolicyFileError, card_section, read_policy_card, save_table
 from robosoccer.learning import selection
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS
 from robosoccer.learning.qtable import QTable, QTableError

@@ -1,6 +1,6 @@
 """A single-agent Gymnasium view of the duel: one role learns, a fixed policy plays the other.
 
-    from robosoccer.envs.wrappers import SingleAgentDuel
+    from robosoccer.single_agent import SingleAgentDuel
     env = SingleAgentDuel("keeper", opponent="striker_scripted", action_mode="skill")
     observation, info = env.reset(seed=0)
 
@@ -19,7 +19,8 @@ Pickling one gives a fresh duel of the same arguments (the penalty env's own rul
 episode in play), so Gymnasium's ``AsyncVectorEnv`` and SB3's ``SubprocVecEnv`` can make their copies
 from an env; copying one is refused, as the penalty env's copy is.
 
-Imports only the env and the policy registry; Stable-Baselines3 or any Gymnasium learner can use it.
+It sits above both the env and the policies (it builds the opponent from the registry by name);
+Stable-Baselines3 or any Gymnasium learner can use it.
 """
 
 from __future__ import annotations
@@ -29,10 +30,11 @@ from typing import Any
 import gymnasium
 import numpy as np
 
+from robosoccer.agents.registry import ROLE_DEFAULTS, make_policy
 from robosoccer.config import PenaltyEnvConfig
-from robosoccer.envs.penalty import OPPONENT, PenaltyEnv
-from robosoccer.sim.scene import KEEPER, STRIKER
+from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.sim.world import rebuild
+from robosoccer.spec import KEEPER, OPPONENT, STRIKER
 
 ROLE_AGENTS = {"striker": STRIKER, "keeper": KEEPER, STRIKER: STRIKER, KEEPER: KEEPER}
 
@@ -50,8 +52,6 @@ class SingleAgentDuel(gymnasium.Env):
         decisions_only: bool | None = None,
         render_mode: str | None = None,
     ) -> None:
-        from robosoccer.agents.registry import ROLE_DEFAULTS, make_policy
-
         if role not in ROLE_AGENTS:
             raise ValueError(f"role must be 'striker' or 'keeper', got {role!r}")
         self.agent = ROLE_AGENTS[role]
