@@ -1,4 +1,4 @@
-"""Where to shoot (DESIGN.md section 3, seed 000): the best point T in the goal mouth given the ball and
+"""Where to shoot (seed 000, the RSPSO paper): the best point T in the goal mouth given the ball and
 the keeper, and the paper's objective for a shot direction. Geometry and the rolling law only.
 
 - The keeper needs ``KeeperReach.time_to(dy)`` to cover a lateral distance dy along its goal line: a

@@ -1,6 +1,6 @@
 """The referee: decides how a duel ends from the ball's path and the touch log.
 
-Outcomes (DESIGN.md section 2):
+Outcomes:
 - ``goal``: the whole ball crossed the goal line between the posts and under the crossbar;
 - ``save``: the keeper touched the ball and it did not go in;
 - ``wide``: the ball crossed the goal line outside the goal, or left the field, untouched by the keeper;

@@ -8,19 +8,8 @@ cycles and the env can take a new decision whenever one ends:
     alongside, put it down, and come back to the ready pose between the feet.
 
 ``strafe_left``, ``step_forward``, ``step_backward`` and ``turn_left`` are YAML motions in
-``motion_data/``; ``strafe_right`` and ``turn_right`` are their mirrors (``motions.mirror``). The
-keyframes were computed by leg inverse kinematics from foot and torso positions (soles kept flat where
-the ankle ranges allow, torso upright). Turning uses the one HipYawPitch motor: with the left foot in
-the air both legs open to toes-out (the pelvis turns about the standing right foot and the left foot
-turns twice as far), then with the right foot in the air the motor goes back to zero and the right foot
-follows; one cycle turns about 20 degrees.
-
-Forward, backward and turning cycles are quasi-static (the centre of mass stays over the standing sole).
-The strafe is not quite: the NAO's ankle roll range (LAnkleRoll >= -22.8 deg) keeps a flat foot within
-about 8 cm sideways of its hip, and the hip roll servos (3.35 N m) barely hold the body over one leg, so
-the strafe asks for a 17 cm step, lands the outer foot on its sole's inner edge and lets the weight shift
-carry the body over with some momentum (slower shifts measured worse: the robot rocks back and the
-closing foot lands short); it is the skill with the least margin.
+``motion_data/``; ``strafe_right`` and ``turn_right`` are their mirrors (``motions.mirror``). How the
+keyframes were made, and why the strafe has the least margin, is in docs/skills.md.
 
 The check judges one cycle or several chained cycles from the trace: the torso's displacement in the
 robot's frame at the start of the trace, its heading change, and no fall. Rates are per second of the

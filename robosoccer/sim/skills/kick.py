@@ -8,11 +8,8 @@ At full power the file's swing interval is shorter than the servos can follow, s
 swing moves at its top speed; a lower power stretches the interval to
 ``full + SWING_SLOWDOWN_S * (1 - power) / (MIN_SPEED_FRACTION + (1 - MIN_SPEED_FRACTION) * power)``,
 which makes the foot speed (and so the ball speed) roughly proportional to the denominator.
-Measured on the bench (ball at ``ball_position_for_kick``, pose noise 0.02 rad, distance 3 s after the
-motion ends): power 1.0 about 3.7 m (3.95 m once the ball has stopped), 0.6 about 3.3 m, 0.3 about
-1.7 m, 0.0 about 0.5 m; the ball leaves within about 2 degrees of the heading. What limits the full
-shot is the servos' top speed (6.4 rad/s in hip and knee pitch): the foot's centre meets the ball at
-about 1.8 m/s, the ball leaves at about 2.2 m/s and rolls on at about 1.6 m/s once it stops sliding.
+What limits the full shot is the servos' top speed (6.4 rad/s in hip and knee pitch); docs/skills.md
+has the distances the powers gave when the kick was made.
 
 The check judges a run from its trace: the ball was touched, it went at least ``MIN_DISTANCE_M``
 (``FULL_POWER_DISTANCE_M`` at full power) within ``MAX_DIRECTION_ERROR_DEG`` of the robot's starting
