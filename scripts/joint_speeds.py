@@ -13,7 +13,7 @@ import argparse
 
 import numpy as np
 
-from robosoccer.sim.nao import ACTUATED_JOINTS, BODY_SPEED_CAP_RADPS, JOINT_BY_NAME
+from robosoccer.sim.joints import ACTUATED_JOINTS, BODY_SPEED_CAP_RADPS, JOINT_BY_NAME
 from robosoccer.sim.skills.base import SkillBench
 from robosoccer.sim.skills.registry import SKILLS
 

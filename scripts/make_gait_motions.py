@@ -38,8 +38,8 @@ from make_nao_urdf import (  # noqa: E402
     write_atomically,
 )
 
+from robosoccer.sim.joints import JOINT_BY_NAME  # noqa: E402
 from robosoccer.sim.motions import MOTION_DIR, Keyframe, Motion  # noqa: E402
-from robosoccer.sim.nao import JOINT_BY_NAME  # noqa: E402
 
 Vec3 = tuple[float, float, float]
 

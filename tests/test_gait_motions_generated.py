@@ -10,8 +10,8 @@ from types import ModuleType
 
 import pytest
 
+from robosoccer.sim.joints import STAND_POSE
 from robosoccer.sim.motions import MOTION_DIR
-from robosoccer.sim.nao import STAND_POSE
 
 SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "make_gait_motions.py"
 

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from robosoccer.sim.joints import STAND_POSE_ARRAY
 from robosoccer.sim.motions import (
     JOINT_INDEX,
     MAX_SPEED_RADPS,
@@ -13,7 +14,6 @@ from robosoccer.sim.motions import (
     load_motion,
     mirror,
 )
-from robosoccer.sim.nao import STAND_POSE_ARRAY
 
 DT = 1 / 60
 

@@ -14,16 +14,8 @@ import pybullet as p
 import pytest
 
 from robosoccer.sim import nao as nao_module
-from robosoccer.sim.nao import (
-    ACTUATED_JOINTS,
-    JOINTS,
-    STAND_POSE,
-    STAND_POSE_ARRAY,
-    URDF_PATH,
-    Nao,
-    action_to_pose,
-    pose_to_action,
-)
+from robosoccer.sim.joints import ACTUATED_JOINTS, JOINTS, STAND_POSE, STAND_POSE_ARRAY, action_to_pose, pose_to_action
+from robosoccer.sim.nao import URDF_PATH, Nao
 from robosoccer.sim.world import PHYSICS_HZ, World
 
 REPO = Path(__file__).resolve().parents[1]

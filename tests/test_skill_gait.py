@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from robosoccer.sim.joints import STAND_POSE_ARRAY
 from robosoccer.sim.motions import JOINT_INDEX, mirror
-from robosoccer.sim.nao import STAND_POSE_ARRAY
 from robosoccer.sim.skills.base import Trace
 from robosoccer.sim.skills.gait import SKILLS
 

@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
+from robosoccer.sim.joints import ACTUATED_JOINTS, STAND_POSE_ARRAY
 from robosoccer.sim.motions import JOINT_INDEX, MotionPlayer, mirror
-from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY
 from robosoccer.sim.skills.base import SkillBench
 from robosoccer.sim.skills.kick import (
     SKILLS,

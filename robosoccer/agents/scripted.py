@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
+from robosoccer.sim.joints import STAND_POSE_ARRAY, pose_to_action
 from robosoccer.sim.motions import MotionPlayer
-from robosoccer.sim.nao import STAND_POSE_ARRAY, pose_to_action
 
 STAND_ACTION = pose_to_action(STAND_POSE_ARRAY).astype(np.float32)
 

@@ -15,7 +15,8 @@ from gymnasium import spaces
 from robosoccer.config import PenaltyEnvConfig
 from robosoccer.envs.action_checks import BoxCheck, discrete_index
 from robosoccer.envs.skill_mode import KeeperSkills, StrikerSetPiece
-from robosoccer.sim.nao import STAND_POSE_ARRAY, TorsoState, clipped_action_to_pose
+from robosoccer.sim.joints import STAND_POSE_ARRAY, clipped_action_to_pose
+from robosoccer.sim.nao_sensors import TorsoState
 from robosoccer.sim.scene import PenaltyScene
 from robosoccer.spec.actions import (
     AGENTS,

@@ -40,7 +40,7 @@ from robosoccer.envs.kick_scene import LEG, STANCE_FOOT, KickScene
 from robosoccer.envs.render import render_view
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, KICK_JOINTS, JointBuckets, SupportRectangle, zmp_xy
 from robosoccer.sim.field import GOAL_LINE_X_M
-from robosoccer.sim.nao import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
+from robosoccer.sim.joints import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
 from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld
 
 FALLEN = "fallen"

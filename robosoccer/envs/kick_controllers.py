@@ -26,8 +26,9 @@ from robosoccer.envs.kick_scene import LEG, balance_motion
 from robosoccer.files import POLICY_DIR, PolicyFileError
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, JointBuckets
 from robosoccer.learning.kick_q import KickLearner
+from robosoccer.sim.joints import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
 from robosoccer.sim.motions import MotionPlayer
-from robosoccer.sim.nao import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao
+from robosoccer.sim.nao import Nao
 from robosoccer.sim.skills.kick import build_kick
 from robosoccer.spec.actions import KICK_CONTROLLERS
 

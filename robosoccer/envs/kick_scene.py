@@ -20,8 +20,9 @@ from robosoccer.learning.kick_mdp import KICK_JOINTS
 from robosoccer.rules.referee import SHORT, TIMEOUT, Referee
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, PENALTY_MARK_X_M, Field
+from robosoccer.sim.joints import ACTUATED_JOINTS, STAND_POSE_ARRAY
 from robosoccer.sim.motions import Motion, MotionPlayer, load_motion
-from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE_ARRAY, Nao
+from robosoccer.sim.nao import Nao
 from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld, World
 
 BALANCE_HZ = 60  # the scripted kick's control rate (the skill bench's and the penalty env's)

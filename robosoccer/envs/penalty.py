@@ -4,7 +4,7 @@ Two action modes, chosen by ``action_mode`` (or ``config.action_mode``): ``joint
 ``skill`` (whole motions; see ``robosoccer.envs.skill_mode``).
 
 Action mode ``joint``: each agent's action is a float32 Box in [-1, 1]^25, one entry per joint in
-``robosoccer.sim.nao.ACTUATED_JOINTS`` order, mapped linearly onto that joint's range (-1 is the lower
+``robosoccer.sim.joints.ACTUATED_JOINTS`` order, mapped linearly onto that joint's range (-1 is the lower
 limit, +1 the upper) and sent as PD position targets (RHipYawPitch follows LHipYawPitch: one motor).
 Out-of-range values behave exactly as the clipped values; NaN, inf, a wrong shape or a non-float dtype
 raise ``InvalidActionError`` before anything reaches PyBullet.
@@ -47,7 +47,7 @@ from robosoccer.perception.keeper_view import BallEstimate, KeeperPerception
 from robosoccer.rules.referee import ABORTED, TIMEOUT, Referee
 from robosoccer.rules.shots import Shot
 from robosoccer.sim.field import BALL_RADIUS_M
-from robosoccer.sim.nao import STAND_POSE_ARRAY
+from robosoccer.sim.joints import STAND_POSE_ARRAY
 from robosoccer.sim.scene import PenaltyScene
 from robosoccer.sim.skills.base import STANDING, posture
 from robosoccer.sim.world import PHYSICS_HZ, OwnsPhysicsWorld

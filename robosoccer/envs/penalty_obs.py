@@ -10,7 +10,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
-from robosoccer.sim.nao import Nao, TorsoState
+from robosoccer.sim.nao import Nao
+from robosoccer.sim.nao_sensors import TorsoState
 from robosoccer.sim.scene import KEEPER, STRIKER, PenaltyScene
 from robosoccer.spec.observation import OBSERVATION_SLICES, observation_space, state_space
 

@@ -27,8 +27,10 @@ import numpy as np
 
 from robosoccer.envs.kick_controllers import make_kick_controller
 from robosoccer.rules.set_piece import approach_pose
+from robosoccer.sim.joints import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
 from robosoccer.sim.motions import Keyframe, Motion, MotionPlayer
-from robosoccer.sim.nao import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD, Nao, TorsoState
+from robosoccer.sim.nao import Nao
+from robosoccer.sim.nao_sensors import TorsoState
 from robosoccer.sim.skills.base import posture
 from robosoccer.sim.skills.registry import SKILLS
 from robosoccer.spec.actions import KEEPER_ACTIONS, action_mask

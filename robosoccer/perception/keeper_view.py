@@ -19,7 +19,8 @@ from robosoccer.config import PerceptionConfig
 from robosoccer.perception.ball_track import track_points
 from robosoccer.perception.sights import CameraSight, make_sight
 from robosoccer.sim.field import GOAL_LINE_X_M, PENALTY_MARK_X_M
-from robosoccer.sim.nao import Nao, TorsoState
+from robosoccer.sim.nao import Nao
+from robosoccer.sim.nao_sensors import TorsoState
 
 HISTORY_S = 2.0  # sightings older than this are forgotten
 

@@ -11,7 +11,7 @@ Members (all stored uncompressed in the zip; the npz members are compressed insi
   stored with it (frame 0's action rows are zeros and ``acted`` is False). Arrays (n frames):
   ``frame`` int64 (n,), ``time_s`` float64 (n,), ``acted`` bool (n,), ``ball`` float64 (n, 7) (position,
   quaternion xyzw), ``striker_base`` / ``keeper_base`` float64 (n, 7) (the base link's pose as PyBullet
-  holds it), ``striker_joints`` / ``keeper_joints`` float64 (n, 26) (every joint of ``sim.nao.JOINTS``),
+  holds it), ``striker_joints`` / ``keeper_joints`` float64 (n, 26) (every joint of ``sim.joints.JOINTS``),
   ``striker_action`` / ``keeper_action`` float64 (n, A) (A: the action's size; a Discrete action is one
   column holding its index).
 - ``duel_DDDD_chunk_CCCC.json``: that chunk's ``events`` (touches, the outcome; each with its frame)

@@ -35,7 +35,7 @@ import numpy as np
 import yaml
 
 from robosoccer.errors import RobosoccerError
-from robosoccer.sim.nao import (
+from robosoccer.sim.joints import (
     ACTUATED_JOINTS,
     ACTUATED_LOWER_RAD,
     ACTUATED_UPPER_RAD,

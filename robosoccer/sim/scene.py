@@ -13,8 +13,9 @@ import numpy as np
 
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, Field
+from robosoccer.sim.joints import STAND_POSE_ARRAY
 from robosoccer.sim.materials import DEFAULT_MATERIALS, Materials
-from robosoccer.sim.nao import STAND_POSE_ARRAY, Nao
+from robosoccer.sim.nao import Nao
 from robosoccer.sim.world import OwnsPhysicsWorld, World
 
 STRIKER = "striker_0"

@@ -1,7 +1,7 @@
 """The agents, the two action modes and the actions of each.
 
 ``joint``: each agent sends a float32 Box in [-1, 1]^25, one entry per joint of
-``robosoccer.sim.nao.ACTUATED_JOINTS``. ``skill``: the keeper picks one of KEEPER_ACTIONS (Fossel 2010's
+``robosoccer.sim.joints.ACTUATED_JOINTS``. ``skill``: the keeper picks one of KEEPER_ACTIONS (Fossel 2010's
 motions) whenever its last one has ended; the striker sends its set-up once, STRIKER_SETUP_FIELDS
 (aim in [-1, 1], height and power in [0, 1]), and kicks with the env's kick controller.
 """
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
-from robosoccer.sim.nao import ACTUATED_JOINTS
+from robosoccer.sim.joints import ACTUATED_JOINTS
 from robosoccer.sim.scene import KEEPER, STRIKER  # the scene names its two robots by their agent ids
 from robosoccer.sim.skills.base import STANDING
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from gymnasium import spaces
 
-from robosoccer.sim.nao import ACTUATED_JOINTS, JOINTS
+from robosoccer.sim.joints import ACTUATED_JOINTS, JOINTS
 from robosoccer.sim.scene import KEEPER, STRIKER
 
 _JOINT_SPEC = {j.name: j for j in JOINTS}

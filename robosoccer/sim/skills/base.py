@@ -17,8 +17,10 @@ import pybullet as p
 
 from robosoccer.sim.ball import Ball
 from robosoccer.sim.field import BALL_RADIUS_M, Field
+from robosoccer.sim.joints import STAND_POSE_ARRAY
 from robosoccer.sim.motions import Motion, MotionPlayer
-from robosoccer.sim.nao import STAND_POSE_ARRAY, Nao, TorsoState
+from robosoccer.sim.nao import Nao
+from robosoccer.sim.nao_sensors import TorsoState
 from robosoccer.sim.world import PHYSICS_HZ, World
 
 STANDING = "standing"

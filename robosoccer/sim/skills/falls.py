@@ -31,8 +31,8 @@ import numpy as np
 
 from robosoccer import exact
 from robosoccer.sim.field import BALL_RADIUS_M
+from robosoccer.sim.joints import ACTUATED_JOINTS, STAND_POSE
 from robosoccer.sim.motions import Keyframe, Motion, load_motion, mirror
-from robosoccer.sim.nao import ACTUATED_JOINTS, STAND_POSE
 from robosoccer.sim.skills.base import (
     LYING_BACK,
     LYING_FRONT,
