@@ -41,9 +41,9 @@ def play_match(
     ``.replay`` file to record the match into; ``on_duel(i, duel)`` hears of each duel as it ends."""
     if duels < 1:
         raise ValueError(f"duels must be at least 1, got {duels}")
-    config = config if isinstance(config, PenaltyEnvConfig) else validate(PenaltyEnvConfig, config, "penalty env")
-    mode = action_mode_for(striker, keeper, default=config.action_mode)
-    env = PenaltyEnv(config=config, max_cycles=max_cycles, action_mode=mode)
+    settings = config if isinstance(config, PenaltyEnvConfig) else validate(PenaltyEnvConfig, config, "penalty env")
+    mode = action_mode_for(striker, keeper, default=settings.action_mode)
+    env = PenaltyEnv(config=settings, max_cycles=max_cycles, action_mode=mode)
     try:
         policies = [
             make_policy(p, env, agent) if isinstance(p, str) else p
@@ -64,7 +64,8 @@ def play_match(
                     "keeper": _name(keeper),
                 },
             )
-        result = play_duels(env, *policies, duels, seed=seed, on_duel=on_duel, recorder=recorder)
+        striker_policy, keeper_policy = policies
+        result = play_duels(env, striker_policy, keeper_policy, duels, seed=seed, on_duel=on_duel, recorder=recorder)
         if recorder is not None:
             path = recorder.finish(result.to_dict())
             if recorder.error is not None:

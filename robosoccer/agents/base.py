@@ -19,7 +19,7 @@ class Policy(Protocol):
     def reset(self, rng: np.random.Generator) -> None:
         """Start a new duel; ``rng`` is the only source of randomness the policy may use."""
 
-    def act(self, observation: np.ndarray, info: dict[str, Any]) -> np.ndarray:
+    def act(self, observation: np.ndarray, info: dict[str, Any]) -> np.ndarray | int:
         """The action for this control step (in skill mode: an int for the keeper, the set-up for the striker)."""
 
 
@@ -40,6 +40,7 @@ class RandomPolicy:
         space = self.action_space
         if isinstance(space, spaces.Discrete):
             mask = info.get("action_mask")
-            choices = np.flatnonzero(mask) if mask is not None else np.arange(space.n)
+            choices = np.flatnonzero(mask) if mask is not None else np.arange(int(space.n))
             return int(space.start + self.rng.choice(choices))
-        return self.rng.uniform(space.low, space.high).astype(space.dtype)
+        assert isinstance(space, spaces.Box), f"random actions from a {type(space).__name__} space"
+        return np.asarray(self.rng.uniform(space.low, space.high)).astype(space.dtype)

@@ -302,7 +302,7 @@ class DQNKeeper:
         self.optimiser.load_state_dict(optimiser_state)
         self.buffer.size, self.buffer.cursor, self.updates, self.episodes = (int(v) for v in tensors["counters"])
         words = [int(v) for v in tensors["learn_rng"]]
-        state = self.learn_rng.bit_generator.state
+        state = dict(self.learn_rng.bit_generator.state)
         state["state"] = {
             key: sum(words[4 * j + k] << (32 * k) for k in range(4)) for j, key in enumerate(("state", "inc"))
         }

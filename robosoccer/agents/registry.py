@@ -124,7 +124,7 @@ def action_mode_for(striker: str | Policy, keeper: str | Policy, default: str = 
     """The env action mode both policies (names or policy objects) can play in (``default`` if neither
     cares)."""
     wanted = {"striker": _mode(striker, STRIKER), "keeper": _mode(keeper, KEEPER)}
-    modes = set(wanted.values()) - {None}
+    modes = {mode for mode in wanted.values() if mode is not None}
     if len(modes) > 1:
         raise UnknownPolicyError(
             f"striker {_label(striker)} needs action mode {wanted['striker']!r} but keeper {_label(keeper)} "

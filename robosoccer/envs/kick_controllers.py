@@ -48,8 +48,8 @@ class KickController(Protocol):
 class ScriptedKick:
     """kick_left, its swing scaled by ``power``."""
 
-    name = "scripted"
-    ball_offset = None
+    name: str = "scripted"
+    ball_offset: tuple[float, float] | None = None
 
     def __init__(self, control_dt_s: float) -> None:
         self.dt = control_dt_s
@@ -83,7 +83,7 @@ def learned_kick_path(name_or_path: str) -> Path:
 
 
 class LearnedKick:
-    name = "learned"
+    name: str = "learned"
 
     def __init__(self, learner: KickLearner, control_dt_s: float) -> None:
         env = learner.env_settings
@@ -99,10 +99,14 @@ class LearnedKick:
         self.steps = env.learner_steps
         self.buckets = JointBuckets(ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG], env.buckets)
         self.balance = balance_motion(env.balance_keyframes)
-        self.ball_offset = (env.robot_behind_m, env.robot_right_m)  # the ball (forward, left) of the torso
+        self.ball_offset: tuple[float, float] | None = (
+            env.robot_behind_m,
+            env.robot_right_m,
+        )  # the ball (forward, left) of the torso
         self.player = MotionPlayer()
         self.cycle = 0
         self.t = 0
+        self.leg_targets = np.zeros(len(LEG))  # the learner's commanded leg angles, set when balanced
 
     @classmethod
     def load(cls, name_or_path: str, control_dt_s: float) -> LearnedKick:

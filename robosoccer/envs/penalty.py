@@ -64,8 +64,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
     """Pickling an env gives a fresh one of the same config (its own world, no duel in play, no
     observers; see ``OwnsPhysicsWorld``); copying one is refused."""
 
-    metadata = {
-        "render_modes": ["rgb_array", "human"],
+    RENDER_MODES = ("rgb_array", "human")
+    metadata: dict[str, Any] = {
+        "render_modes": list(RENDER_MODES),
         "name": "penalty_v0",
         "render_fps": 60,
         "is_parallelizable": True,
@@ -78,29 +79,30 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         render_mode: str | None = None,
         action_mode: str | None = None,
     ) -> None:
-        if render_mode not in (None, *self.metadata["render_modes"]):
-            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
-        if not isinstance(config, PenaltyEnvConfig):
-            config = validate(PenaltyEnvConfig, config, "penalty env config")
+        if render_mode not in (None, *self.RENDER_MODES):
+            raise ValueError(f"render_mode must be one of {list(self.RENDER_MODES)} or None, got {render_mode!r}")
+        settings = (
+            config if isinstance(config, PenaltyEnvConfig) else validate(PenaltyEnvConfig, config, "penalty env config")
+        )
         if action_mode is not None:
-            config = validate(PenaltyEnvConfig, {**config.model_dump(), "action_mode": action_mode}, "penalty env")
-        self.config = config
-        self.action_mode = config.action_mode
-        self.max_cycles = config.max_cycles if max_cycles is None else int(max_cycles)
+            settings = validate(PenaltyEnvConfig, {**settings.model_dump(), "action_mode": action_mode}, "penalty env")
+        self.config: PenaltyEnvConfig = settings
+        self.action_mode = settings.action_mode
+        self.max_cycles = settings.max_cycles if max_cycles is None else int(max_cycles)
         if self.max_cycles < 1:
             raise ValueError(f"max_cycles must be at least 1, got {max_cycles}")
         self.render_mode = render_mode
-        self.metadata = {**self.metadata, "render_fps": config.control_hz}
+        self.metadata = {**self.metadata, "render_fps": settings.control_hz}
         self.possible_agents = list(AGENTS)
         self.agents: list[str] = []
-        self.substeps = PHYSICS_HZ // config.control_hz
-        self.control_dt_s = 1.0 / config.control_hz
+        self.substeps = PHYSICS_HZ // settings.control_hz
+        self.control_dt_s = 1.0 / settings.control_hz
         self._observation_space = observation_space()
         self.mode = make_action_mode(self.action_mode)  # the action mode as an object; action_mode its name
         self.state_space = state_space()
         self._build_world()
-        self.sample_every = config.control_hz // config.perception.sample_hz
-        self.launcher = config.shooter == "launcher"
+        self.sample_every = settings.control_hz // settings.perception.sample_hz
+        self.launcher = settings.shooter == "launcher"
         self.shot: Shot | None = None
         self.rng = np.random.default_rng()
         self.cycles = 0

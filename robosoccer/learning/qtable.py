@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -125,7 +126,7 @@ class QTable:
         width = max((len(s) for s in states), default=0)
         if any(len(s) != width for s in states):
             raise QTableError("all states must have the same length to be saved")
-        arrays = {
+        arrays: dict[str, Any] = {
             "states": np.array(states, dtype=np.int64).reshape(len(states), width),
             "values": np.array([self._values[s] for s in states]).reshape(len(states), self.n_actions),
             "visits": np.array([self._visits.get(s, 0) for s in states], dtype=np.int64),

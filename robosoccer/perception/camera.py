@@ -88,6 +88,8 @@ def find_ball(rgb: np.ndarray, window: Window | None = None, image_size: tuple[i
     rows, cols = np.nonzero(mask)
     height, width = mask.shape
     if window is not None:
+        if image_size is None:
+            raise ValueError("find_ball in a window needs the whole image's size")
         # the same integer coordinates as in the whole image, so the same means to the last bit
         rows, cols = rows + window.row, cols + window.column
         width, height = image_size

@@ -117,16 +117,16 @@ class KeeperPerception:
 
     def estimate(self, time_s: float, keeper: TorsoState | None = None) -> BallEstimate:
         torso = keeper.position if keeper else self.robot.torso_frame()[0]
-        keeper = (float(torso[0]), float(torso[1]))
+        keeper_xy = (float(torso[0]), float(torso[1]))
         if not self.history:
-            return BallEstimate(False, None, (PENALTY_MARK_X_M, 0.0), (0.0, 0.0), 0.0, False, None, keeper)
+            return BallEstimate(False, None, (PENALTY_MARK_X_M, 0.0), (0.0, 0.0), 0.0, False, None, keeper_xy)
         newest = self.history[-1]
         # the newest sighting at least a baseline older than the newest (the history is in time order)
         baseline_s = self.settings.track_baseline_s - 1e-9
         older = next((s for s in reversed(self.history) if newest.time_s - s.time_s >= baseline_s), None)
         age = time_s - newest.time_s
         if older is None:
-            return BallEstimate(self.last_sample_seen, age, newest.xy, (0.0, 0.0), 0.0, False, None, keeper)
+            return BallEstimate(self.last_sample_seen, age, newest.xy, (0.0, 0.0), 0.0, False, None, keeper_xy)
         path = track_points(older.time_s, older.xy, newest.time_s, newest.xy, GOAL_LINE_X_M)
         return BallEstimate(
             self.last_sample_seen,
@@ -136,6 +136,6 @@ class KeeperPerception:
             path.speed_mps,
             path.approaching,
             path.impact_y_m,
-            keeper,
+            keeper_xy,
             tracked=True,
         )

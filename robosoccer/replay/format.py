@@ -95,7 +95,7 @@ def json_bytes(value: Any) -> bytes:
     return (json.dumps(value, allow_nan=False, separators=(",", ":")) + "\n").encode()
 
 
-def npz_bytes(arrays: dict[str, np.ndarray]) -> bytes:
+def npz_bytes(arrays: dict[str, Any]) -> bytes:
     buffer = io.BytesIO()
     np.savez_compressed(buffer, **arrays)
     return buffer.getvalue()

@@ -71,7 +71,7 @@ def _field_traces(go) -> list:
         )
     ]
     line = GOAL_LINE_X_M
-    lines = [((line, line), (y0, y1))]
+    lines: list[tuple[tuple[float, ...], tuple[float, ...]]] = [((line, line), (y0, y1))]
     for length, width in ((PENALTY_AREA_LENGTH_M, PENALTY_AREA_WIDTH_M), (GOAL_AREA_LENGTH_M, GOAL_AREA_WIDTH_M)):
         half = width / 2
         lines.append(((line, line + length, line + length, line), (-half, -half, half, half)))

@@ -36,9 +36,9 @@ class Verification:
         return self.mismatch is None
 
     def summary(self) -> str:
-        if self.exact:
-            return f"exact match: {self.duels} duel(s), {self.frames} frames re-simulated bit for bit"
         m = self.mismatch
+        if m is None:
+            return f"exact match: {self.duels} duel(s), {self.frames} frames re-simulated bit for bit"
         return (
             f"MISMATCH in duel {m.duel} at frame {m.frame}: {m.what} differs (largest difference "
             f"{m.largest_difference:.3g}); {self.frames} frames matched before it"

@@ -88,11 +88,12 @@ def _draw_overlay(image: np.ndarray, lines: list[str]) -> np.ndarray:
 
     picture = Image.fromarray(image)
     draw = ImageDraw.Draw(picture, "RGBA")
-    font = ImageFont.load_default(size=max(10, image.shape[0] // 24))
-    height = (font.size + 4) * len(lines) + 6
+    font_px = max(10, image.shape[0] // 24)
+    font = ImageFont.load_default(size=font_px)
+    height = (font_px + 4) * len(lines) + 6
     draw.rectangle((0, 0, image.shape[1], height), fill=(0, 0, 0, 150))
     for i, line in enumerate(lines):
-        draw.text((6, 4 + i * (font.size + 4)), line, fill=(255, 255, 255, 255), font=font)
+        draw.text((6, 4 + i * (font_px + 4)), line, fill=(255, 255, 255, 255), font=font)
     return np.asarray(picture)
 
 

@@ -16,7 +16,7 @@ path settles them (``robosoccer.rules.early_call``; ``check_early``, once per co
 
 from __future__ import annotations
 
-import numpy as np
+from collections.abc import Sequence
 
 from robosoccer.config import RefereeConfig
 from robosoccer.rules.early_call import EarlyCallRule, early_outcome
@@ -94,7 +94,9 @@ class Referee:
         self.outcome, self.decided_at_s = call, time_s
         return call
 
-    def check(self, time_s: float, ball_xyz: np.ndarray, ball_speed_mps: float, keeper_touched: bool) -> str | None:
+    def check(
+        self, time_s: float, ball_xyz: Sequence[float], ball_speed_mps: float, keeper_touched: bool
+    ) -> str | None:
         """Decide the duel if this physics step ends it; once decided, the outcome sticks."""
         if self.outcome is not None:
             return self.outcome
@@ -104,7 +106,9 @@ class Referee:
             self.decided_at_s = time_s
         return outcome
 
-    def _decide(self, time_s: float, ball_xyz: np.ndarray, ball_speed_mps: float, keeper_touched: bool) -> str | None:
+    def _decide(
+        self, time_s: float, ball_xyz: Sequence[float], ball_speed_mps: float, keeper_touched: bool
+    ) -> str | None:
         x, y, z = float(ball_xyz[0]), float(ball_xyz[1]), float(ball_xyz[2])
         missed = SAVE if keeper_touched else WIDE
         if x < self.goal.line_x_m - BALL_RADIUS_M:  # the whole ball is over the goal line

@@ -39,7 +39,7 @@ def approach_pose(
     return approach_pose_to(ball_xy, aim_target_y(aim), ball_offset)
 
 
-def approach_torso_x(ball_xy: np.ndarray, target_y: np.ndarray) -> np.ndarray:
+def approach_torso_x(ball_xy: np.ndarray, target_y: np.ndarray | float) -> np.ndarray:
     """The x of the striker's torso in the approach pose for each goal-line point ``target_y``."""
     ys = np.asarray(target_y, dtype=np.float64)
     return np.array([approach_pose_to(ball_xy, y)[0] for y in ys.reshape(-1).tolist()]).reshape(ys.shape)

@@ -120,7 +120,8 @@ class Nao(NaoSensors):
         self._motor_forces = [s.effort_nm for s in specs]
         self._motor_kp = [POSITION_GAIN] * len(specs)
         self._motor_kd = [VELOCITY_GAIN] * len(specs)
-        self._foot_indices = tuple(self._link_index[name] for name in FOOT_LINKS)
+        left_foot, right_foot = (self._link_index[name] for name in FOOT_LINKS)
+        self._foot_indices = (left_foot, right_foot)
 
         # PyBullet 3.2.7 keeps one joint-speed cap per body (changeDynamics' maxJointVelocity), which holds
         # every joint, driven or back-driven; see BODY_SPEED_CAP_RADPS. The per-joint limits go on each

@@ -41,7 +41,7 @@ class NaoSensors:
     _all_indices: list[int]
     _foot_indices: tuple[int, int]
     _link_ids: list[int]
-    _masses_kg: list[float]
+    _masses_kg: np.ndarray
     _com_to_torso: Any
     _com_to_torso_origin: Any
     _foot_boxes: list[tuple[int, np.ndarray, np.ndarray]]

@@ -144,7 +144,8 @@ def trial_seed(label: str, trial: int) -> int:
 def run_trial(protocol: Protocol, trial: int, bench: SkillBench | None = None) -> tuple[SkillOutcome, Trace]:
     """One trial on a fresh bench (or the given one), so no trial depends on the ones before it."""
     own = bench is None
-    bench = SkillBench() if own else bench
+    if bench is None:
+        bench = SkillBench()
     try:
         return protocol.run(bench, np.random.default_rng(trial_seed(protocol.label, trial)))
     finally:
