@@ -19,17 +19,10 @@ from robosoccer.config.env import (
     StartConfig,
 )
 from robosoccer.config.fossel2010 import Fossel2010Config
-from robosoccer.config.keeper import (
-    KEEPER_DRILL,
-    DQNConfig,
-    FosselStateConfig,
-    KeeperDrillModel,
-    KeeperRulesConfig,
-    KeeperTrainConfig,
-    QLearnerConfig,
-)
+from robosoccer.config.keeper import DQNConfig, FosselStateConfig, KeeperRulesConfig, KeeperTrainConfig, QLearnerConfig
 from robosoccer.config.kick import KickEnvConfig, KickLearnerConfig, KickRewardConfig, KickTrainConfig
 from robosoccer.config.match import MatchConfig, ShootoutConfig, ShootoutSideConfig
+from robosoccer.config.presets import KEEPER_DRILL, EnvPresetModel, KeeperDrillModel, SkillDuelModel
 from robosoccer.config.rspso2020 import OptimiserComparisonConfig, Rspso2020Config, RSPSOStrikerConfig
 from robosoccer.config.selfplay import SelfPlayConfig, SelfPlayKeeperConfig, SelfPlayStrikerConfig, StrikerQConfig
 
@@ -55,11 +48,14 @@ __all__ = [
     "MatchConfig",
     "ShootoutConfig",
     "ShootoutSideConfig",
-    # the keeper
+    # env presets
     "KEEPER_DRILL",
+    "EnvPresetModel",
+    "KeeperDrillModel",
+    "SkillDuelModel",
+    # the keeper
     "DQNConfig",
     "FosselStateConfig",
-    "KeeperDrillModel",
     "KeeperRulesConfig",
     "KeeperTrainConfig",
     "QLearnerConfig",

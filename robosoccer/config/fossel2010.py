@@ -7,7 +7,8 @@ from typing import Literal
 from pydantic import Field
 
 from robosoccer.config.env import PenaltyEnvConfig
-from robosoccer.config.keeper import KEEPER_DRILL, DQNConfig, KeeperDrillModel, KeeperRulesConfig, QLearnerConfig
+from robosoccer.config.keeper import DQNConfig, KeeperRulesConfig, QLearnerConfig
+from robosoccer.config.presets import KEEPER_DRILL, KeeperDrillModel
 
 
 class Fossel2010Config(KeeperDrillModel):

@@ -1,17 +1,17 @@
-"""The keeper's settings: Fossel 2010's state, its Q-learner, the DQN, the hard-coded rules and training.
+"""The keeper's settings: Fossel 2010's state, its Q-learner, the DQN, the hard-coded rules, training.
 
-``KEEPER_DRILL`` is the env a keeper trains in (skill actions, launched shots, Fossel 2010's reward);
-models with an ``env`` section for drills derive from ``KeeperDrillModel``.
+A keeper trains in a keeper drill (``config.presets.KEEPER_DRILL``): launched shots, skill actions.
 """
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import Field, model_validator
 
 from robosoccer.config.base import StrictModel
 from robosoccer.config.env import PenaltyEnvConfig
+from robosoccer.config.presets import KEEPER_DRILL, KeeperDrillModel
 
 
 class FosselStateConfig(StrictModel):
@@ -82,31 +82,6 @@ class KeeperRulesConfig(StrictModel):
     penalty_box_depth_m: float = Field(0.6, gt=0, description="step 3: the box the ball must enter (goal area)")
     clear_reach_m: float = Field(0.3, gt=0, description="step 4: a lying keeper rolls at a ball this close")
     home_tolerance_m: float = Field(0.15, gt=0, description="step 5: back at the start within this")
-
-
-KEEPER_DRILL = {"action_mode": "skill", "shooter": "launcher", "reward_profile": "fossel2010"}
-
-
-class KeeperDrillModel(StrictModel):
-    """A model with an ``env`` section for keeper drills: it only says what differs from the drill."""
-
-    @model_validator(mode="before")
-    @classmethod
-    def _drill_defaults(cls, data: Any) -> Any:
-        # An env section only says what differs from the keeper drill (perception, say).
-        if isinstance(data, dict) and isinstance(data.get("env"), dict):
-            data = {**data, "env": {**KEEPER_DRILL, **data["env"]}}
-        return data
-
-    @model_validator(mode="after")
-    def _keeper_drill(self) -> KeeperDrillModel:
-        env = self.env
-        if (env.action_mode, env.shooter, env.reward_profile) != ("skill", "launcher", "fossel2010"):
-            raise ValueError(
-                "env must have action_mode 'skill', shooter 'launcher' and reward_profile 'fossel2010' for "
-                f"keeper training, got {env.action_mode!r}, {env.shooter!r}, {env.reward_profile!r}"
-            )
-        return self
 
 
 class KeeperTrainConfig(KeeperDrillModel):

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import math
-from typing import Any, Literal
+from typing import Literal
 
 from pydantic import Field, model_validator
 
 from robosoccer.config.base import StrictModel
 from robosoccer.config.env import PenaltyEnvConfig
 from robosoccer.config.keeper import KeeperRulesConfig
+from robosoccer.config.presets import SkillDuelModel
 
 
 class RSPSOStrikerConfig(StrictModel):
@@ -44,7 +45,7 @@ class OptimiserComparisonConfig(StrictModel):
         return self
 
 
-class Rspso2020Config(StrictModel):
+class Rspso2020Config(SkillDuelModel):
     """``robosoccer experiment rspso2020`` (configs/rspso2020.yaml): seed 000's success rate per distance.
 
     For every distance (m, from the middle of the goal line to the ball) ``shots_per_distance`` duels,
@@ -67,25 +68,13 @@ class Rspso2020Config(StrictModel):
         "with 0.25 m its body was in the way of the striker's kick from the closest balls",
     )
     max_cycles: int = Field(900, ge=1, description="control steps per duel before a timeout (15 s at 60 Hz)")
-    env: PenaltyEnvConfig = PenaltyEnvConfig(action_mode="skill")
+    env: PenaltyEnvConfig = PenaltyEnvConfig(**SkillDuelModel.env_defaults)
     striker: RSPSOStrikerConfig = RSPSOStrikerConfig()
     rules: KeeperRulesConfig = KeeperRulesConfig()
     optimisers: OptimiserComparisonConfig = OptimiserComparisonConfig()
 
-    @model_validator(mode="before")
-    @classmethod
-    def _skill_duel(cls, data: Any) -> Any:
-        if isinstance(data, dict) and isinstance(data.get("env"), dict):
-            data = {**data, "env": {"action_mode": "skill", **data["env"]}}
-        return data
-
     @model_validator(mode="after")
     def _shots(self) -> Rspso2020Config:
-        if (self.env.action_mode, self.env.shooter) != ("skill", "striker"):
-            raise ValueError(
-                f"env must have action_mode 'skill' and shooter 'striker', got "
-                f"{self.env.action_mode!r}, {self.env.shooter!r}"
-            )
         if not self.distances_m or any(not 0 < d <= 4.0 for d in self.distances_m):
             raise ValueError(f"distances_m must be a non-empty list in (0, 4] m, got {list(self.distances_m)}")
         if not self.angles_deg or any(abs(a) > 75 for a in self.angles_deg):

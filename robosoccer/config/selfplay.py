@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import ClassVar, Literal
 
 from pydantic import Field, model_validator
 
 from robosoccer.config.base import StrictModel
 from robosoccer.config.env import PenaltyEnvConfig
 from robosoccer.config.keeper import DQNConfig, QLearnerConfig
+from robosoccer.config.presets import SkillDuelModel
 
 
 class StrikerQConfig(StrictModel):
@@ -60,7 +61,7 @@ class SelfPlayKeeperConfig(StrictModel):
     dqn: DQNConfig = DQNConfig()
 
 
-class SelfPlayConfig(StrictModel):
+class SelfPlayConfig(SkillDuelModel):
     """``robosoccer selfplay`` (configs/selfplay.yaml): alternating self-play with a league and Elo ratings.
 
     Phase p trains one role (``first_role`` in even phases, the other in odd ones) for
@@ -92,22 +93,11 @@ class SelfPlayConfig(StrictModel):
     max_cycles: int = Field(600, ge=1, description="control steps per duel before a timeout (10 s at 60 Hz)")
     striker: SelfPlayStrikerConfig = SelfPlayStrikerConfig()
     keeper: SelfPlayKeeperConfig = SelfPlayKeeperConfig()
-    env: PenaltyEnvConfig = PenaltyEnvConfig(action_mode="skill", reward_profile="fossel2010")
-
-    @model_validator(mode="before")
-    @classmethod
-    def _skill_duel(cls, data: Any) -> Any:
-        if isinstance(data, dict) and isinstance(data.get("env"), dict):
-            data = {**data, "env": {"action_mode": "skill", "reward_profile": "fossel2010", **data["env"]}}
-        return data
+    env_defaults: ClassVar[dict[str, str]] = {"action_mode": "skill", "reward_profile": "fossel2010"}
+    env: PenaltyEnvConfig = PenaltyEnvConfig(**env_defaults)
 
     @model_validator(mode="after")
     def _duels(self) -> SelfPlayConfig:
-        if (self.env.action_mode, self.env.shooter) != ("skill", "striker"):
-            raise ValueError(
-                f"env must have action_mode 'skill' and shooter 'striker', got "
-                f"{self.env.action_mode!r}, {self.env.shooter!r}"
-            )
         if self.duels_per_phase % self.batch_duels:
             raise ValueError(f"batch_duels ({self.batch_duels}) must divide duels_per_phase ({self.duels_per_phase})")
         return self
