@@ -21,6 +21,7 @@ from robosoccer.sim.materials import (
     LINK_DAMPING,
     Materials,
 )
+from robosoccer.sim.world import PHYSICS_HZ
 
 
 class StartConfig(StrictModel):
@@ -109,7 +110,7 @@ class PerceptionConfig(StrictModel):
     """What the keeper sees of the ball (``robosoccer.perception.keeper_view``)."""
 
     mode: Literal["truth", "noisy", "camera"] = "truth"
-    sample_hz: int = Field(30, ge=1, le=240, description="ball sightings per second; divides control_hz")
+    sample_hz: int = Field(30, ge=1, le=PHYSICS_HZ, description="ball sightings per second; divides control_hz")
     track_baseline_s: float = Field(
         0.2, gt=0, le=2.0, description="time between the two sightings the ball's path is estimated from"
     )
@@ -148,7 +149,7 @@ class PenaltyEnvConfig(StrictModel):
     reward_profile: Literal["sparse", "fossel2010"] = "sparse"
     perception: PerceptionConfig = PerceptionConfig()
     shots: ShotConfig = ShotConfig()
-    control_hz: int = Field(60, ge=1, le=240, description="agent decisions per second; divides 240")
+    control_hz: int = Field(60, ge=1, le=PHYSICS_HZ, description=f"agent decisions per second; divides {PHYSICS_HZ}")
     max_cycles: int = Field(900, ge=1, description="control steps before a timeout (900 = 15 s at 60 Hz)")
     start: StartConfig = StartConfig()
     referee: RefereeConfig = RefereeConfig()
@@ -157,8 +158,8 @@ class PenaltyEnvConfig(StrictModel):
 
     @model_validator(mode="after")
     def _divides_physics_rate(self) -> PenaltyEnvConfig:
-        if 240 % self.control_hz:
-            raise ValueError(f"control_hz must divide the 240 Hz physics rate, got {self.control_hz}")
+        if PHYSICS_HZ % self.control_hz:
+            raise ValueError(f"control_hz must divide the {PHYSICS_HZ} Hz physics rate, got {self.control_hz}")
         if self.control_hz % self.perception.sample_hz:
             raise ValueError(
                 f"perception.sample_hz ({self.perception.sample_hz}) must divide control_hz ({self.control_hz})"

@@ -12,6 +12,7 @@ from pydantic import Field, model_validator
 from robosoccer.config.base import StrictModel
 from robosoccer.config.env import PenaltyEnvConfig
 from robosoccer.config.presets import KEEPER_DRILL, KeeperDrillModel
+from robosoccer.sim.field import GOAL_AREA_LENGTH_M
 
 
 class FosselStateConfig(StrictModel):
@@ -79,7 +80,9 @@ class KeeperRulesConfig(StrictModel):
     dive_time_s: float = Field(0.9, gt=0, description="step 2: dive once the ball is this long from the keeper's line")
     hold_half_width_m: float = Field(0.12, ge=0, description="step 2: impacts this close to the keeper: hold")
     hold_time_s: float = Field(5.0, gt=0, description="step 3: wait this long for the ball to come in")
-    penalty_box_depth_m: float = Field(0.6, gt=0, description="step 3: the box the ball must enter (goal area)")
+    penalty_box_depth_m: float = Field(
+        GOAL_AREA_LENGTH_M, gt=0, description="step 3: the box the ball must enter (goal area)"
+    )
     clear_reach_m: float = Field(0.3, gt=0, description="step 4: a lying keeper rolls at a ball this close")
     home_tolerance_m: float = Field(0.15, gt=0, description="step 5: back at the start within this")
 

@@ -8,6 +8,7 @@ from pydantic import Field, model_validator
 
 from robosoccer.config.base import StrictModel
 from robosoccer.config.env import RefereeConfig
+from robosoccer.sim.world import PHYSICS_HZ
 
 
 class KickRewardConfig(StrictModel):
@@ -49,7 +50,7 @@ class KickEnvConfig(StrictModel):
     robot_right_m: float = Field(0.049, ge=-0.2, le=0.2)
     balance_keyframes: int = Field(2, ge=1, le=3, description="keyframes of kick_left played before the learner")
     buckets: int = Field(10, ge=2, le=64, description="equal buckets per joint range (n in the paper)")
-    decision_hz: int = Field(30, ge=1, le=240, description="learner decisions per second; divides 240")
+    decision_hz: int = Field(30, ge=1, le=PHYSICS_HZ, description=f"learner decisions per second; divides {PHYSICS_HZ}")
     learner_steps: int = Field(45, ge=1, le=2400, description="decisions per episode (the time-step dimension)")
     hold_s: float = Field(0.5, ge=0, le=10)
     roll_max_s: float = Field(8.0, gt=0, le=60, description="the ball's roll is cut off after this long")
@@ -63,8 +64,8 @@ class KickEnvConfig(StrictModel):
 
     @model_validator(mode="after")
     def _divides_physics_rate(self) -> KickEnvConfig:
-        if 240 % self.decision_hz:
-            raise ValueError(f"decision_hz must divide the 240 Hz physics rate, got {self.decision_hz}")
+        if PHYSICS_HZ % self.decision_hz:
+            raise ValueError(f"decision_hz must divide the {PHYSICS_HZ} Hz physics rate, got {self.decision_hz}")
         return self
 
 

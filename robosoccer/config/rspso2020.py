@@ -11,6 +11,7 @@ from robosoccer.config.base import StrictModel
 from robosoccer.config.env import PenaltyEnvConfig
 from robosoccer.config.keeper import KeeperRulesConfig
 from robosoccer.config.presets import SkillDuelModel
+from robosoccer.sim.field import FIELD_WIDTH_M
 
 
 class RSPSOStrikerConfig(StrictModel):
@@ -79,8 +80,6 @@ class Rspso2020Config(SkillDuelModel):
             raise ValueError(f"distances_m must be a non-empty list in (0, 4] m, got {list(self.distances_m)}")
         if not self.angles_deg or any(abs(a) > 75 for a in self.angles_deg):
             raise ValueError(f"angles_deg must be a non-empty list within +-75 degrees, got {list(self.angles_deg)}")
-        from robosoccer.sim.field import FIELD_WIDTH_M
-
         widest = max(self.distances_m) * math.sin(math.radians(max(abs(a) for a in self.angles_deg)))
         if widest > FIELD_WIDTH_M / 2 - 0.3:  # the striker stands behind the ball, on the pitch
             raise ValueError(f"the widest ball would lie {widest:.2f} m to the side, within 0.3 m of the touch line")
