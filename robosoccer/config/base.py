@@ -9,7 +9,7 @@ from __future__ import annotations
 import copy
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, model_validator
@@ -23,6 +23,9 @@ class ConfigError(RobosoccerError, ValueError):
 
 class StrictModel(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+M = TypeVar("M", bound=StrictModel)  # validate and load_yaml return the model they are given
 
 
 class Range(StrictModel):
@@ -50,7 +53,7 @@ def _format_validation_error(error: ValidationError, source: str) -> str:
     return f"{source}: {path}: {first['msg']}{shown}"
 
 
-def validate(model: type[StrictModel], data: Any, source: str = "config") -> StrictModel:
+def validate(model: type[M], data: Any, source: str = "config") -> M:
     """Build ``model`` from plain data, turning pydantic's error into one line naming the key path."""
     try:
         return model.model_validate(data if data is not None else {})
@@ -92,7 +95,7 @@ def apply_overrides(data: Any, overrides: Sequence[str] = ()) -> dict[str, Any]:
     return data
 
 
-def load_yaml(path: str | Path | None, model: type[StrictModel], overrides: Sequence[str] = ()) -> StrictModel:
+def load_yaml(path: str | Path | None, model: type[M], overrides: Sequence[str] = ()) -> M:
     """Read a YAML file with safe_load (tags such as !!python/object are refused) into ``model``, with
     ``--set`` style ``overrides`` applied first; no path: the model's defaults plus the overrides."""
     if path is None:
