@@ -1,7 +1,7 @@
 """The penalty duel env's settings (``robosoccer.penalty_v0``): start, referee, physics, perception, shots.
 
-``PenaltyEnvConfig`` is the env's whole configuration; each section is the settings of the module that
-uses it (``rules.referee``, ``sim.materials``, ``perception``, ``rules.shots``, ``envs.starts``).
+``PenaltyEnvConfig`` is the env's whole configuration; each section holds the settings of the module
+that uses it (``envs.starts``, ``rules.referee``, ``sim.materials``, ``perception``, ``rules.shots``).
 """
 
 from __future__ import annotations

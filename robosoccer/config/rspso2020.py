@@ -65,8 +65,8 @@ class Rspso2020Config(SkillDuelModel):
     keeper_room_m: float = Field(
         0.45,
         ge=0,
-        description="the keeper starts at least this far behind the ball (inside its goal if need be); "
-        "with 0.25 m its body was in the way of the striker's kick from the closest balls",
+        description="the keeper starts at least this far behind the ball (inside its goal if need be), "
+        "so that its body is clear of the striker's kick from the closest balls",
     )
     max_cycles: int = Field(900, ge=1, description="control steps per duel before a timeout (15 s at 60 Hz)")
     env: PenaltyEnvConfig = PenaltyEnvConfig(**SkillDuelModel.env_defaults)
