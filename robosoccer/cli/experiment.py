@@ -1,0 +1,84 @@
+"""``robosoccer experiment NAME``: reproduce a paper's experiments and write a report.
+
+Every experiment loads its config and runs into --out the same way, so each is one row of
+``EXPERIMENTS``: its help, its config model, and the module and function that run it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+from typing import NamedTuple
+
+from robosoccer.cli.common import Commands, add_set, load, positive_int
+
+
+class Experiment(NamedTuple):
+    model: str  # the config model's name in robosoccer.config
+    module: str
+    runner: str  # the module's run function: run(config, out, workers, progress=, command=) -> report path
+    help: str
+    description: str
+
+
+EXPERIMENTS = {
+    "fossel2010": Experiment(
+        "Fossel2010Config",
+        "robosoccer.train.fossel2010",
+        "run_fossel2010",
+        help="Q-learning vs hard-coded vs DQN goalkeepers (seed 001)",
+        description="Fossel 2010's experiments: epsilon-greedy vs softmax, then Q-learning vs hard-coded vs DQN "
+        "on the same evaluation shots. Writes report.md and its figures into --out; resumable.",
+    ),
+    "claes2009": Experiment(
+        "Claes2009Config",
+        "robosoccer.train.claes2009",
+        "run_experiment",
+        help="the learned kick's grid: Q-learning vs SARSA x selections x alpha x gamma (seed 002)",
+        description="Claes 2009's grid: every cell runs several independent kick trainings; writes Table 1, "
+        "the learning curves and the findings into --out/report.md. Resumable: finished runs "
+        "are kept and skipped, so the grid can run in parts.",
+    ),
+    "rspso2020": Experiment(
+        "Rspso2020Config",
+        "robosoccer.train.rspso2020",
+        "run_rspso2020",
+        help="RSPSO aiming: success rate by distance, and RSPSO vs PSO vs pyswarms (seed 000)",
+        description="Seed 000's experiment: rspso_striker shoots from each distance on an empty goal and against "
+        "keeper_rules (success rates with 95% intervals, the paper's figure 2), then RSPSO, plain PSO "
+        "and pyswarms' GlobalBestPSO at equal budgets on test functions and on the aiming objective. "
+        "Writes report.md and success_rate.png into --out; resumable.",
+    ),
+}
+
+
+def add_commands(commands: Commands) -> None:
+    experiment = commands.add_parser("experiment", help="reproduce a paper's experiments and write a report")
+    which = experiment.add_subparsers(dest="which", required=True, metavar="NAME")
+    for name, spec in EXPERIMENTS.items():
+        command = which.add_parser(name, help=spec.help, description=spec.description)
+        command.add_argument("--config", default=f"configs/{name}.yaml", help=f"YAML file ({spec.model})")
+        command.add_argument("--out", default=f"reports/{name}", help=f"output directory (default reports/{name})")
+        command.add_argument("--workers", type=positive_int, default=1, help="worker processes (default 1)")
+        command.add_argument("--no-progress", action="store_true", help="no progress bar")
+        add_set(command)
+        command.set_defaults(handler=experiment_command)
+
+
+def experiment_command_line(args: argparse.Namespace) -> str:
+    """The command line as a report quotes it, --set overrides included."""
+    return (
+        f"robosoccer experiment {args.which} --config {args.config} --out {args.out} --workers {args.workers}"
+        + "".join(f" --set {item}" for item in args.set)
+    )
+
+
+def experiment_command(args: argparse.Namespace) -> int:
+    import robosoccer.config as models
+
+    spec = EXPERIMENTS[args.which]
+    config = load(args.config, getattr(models, spec.model), args.set)
+    run = getattr(importlib.import_module(spec.module), spec.runner)
+    report = run(config, args.out, args.workers, progress=not args.no_progress, command=experiment_command_line(args))
+    print(f"report: {report}")
+    return 0

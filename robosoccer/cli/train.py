@@ -1,0 +1,114 @@
+"""``robosoccer train keeper | kick``: train a policy from a YAML config into a run directory.
+
+Both trainers take the same arguments and run the same way; what differs (the config model, the
+trainer, the lines printed before and after) is one row of ``TRAINERS``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from robosoccer.cli.common import Commands, add_set, load, positive_int, run_dir
+from robosoccer.config import KeeperTrainConfig, KickTrainConfig, StrictModel
+
+
+@dataclass(frozen=True)
+class Trainer:
+    """One ``robosoccer train WHAT``: its help, its config model, its trainer (module, function) and what
+    it prints before (the config and the run directory) and after (the summary and the wall seconds)."""
+
+    help: str
+    description: str
+    example_config: str
+    model: type[StrictModel]
+    trainer: tuple[str, str]
+    announce: Callable[[Any, Path], str]
+    summarise: Callable[[Any, float], str]
+
+
+def _curve(summary: Any) -> str:
+    return f", curve {summary.curve_path}" if summary.curve_path else ""
+
+
+def _announce_keeper(config: KeeperTrainConfig, out: Path) -> str:
+    return f"training {config.agent} for {config.episodes} shots ({config.env.perception.mode} perception) in {out}"
+
+
+def _summarise_keeper(summary: Any, wall_s: float) -> str:
+    return (
+        f"{summary.episodes} shots, {summary.goals} goals conceded; policy {summary.policy_path}, "
+        f"episodes {summary.csv_path}" + _curve(summary)
+    )
+
+
+def _announce_kick(config: KickTrainConfig, out: Path) -> str:
+    s = config.learner
+    return (
+        f"training kick_q ({s.algorithm}, {s.selection}, alpha {s.alpha:g} {s.alpha_schedule}, gamma {s.gamma:g}) "
+        f"for {config.episodes} episodes in {out}"
+    )
+
+
+def _summarise_kick(summary: Any, wall_s: float) -> str:
+    return (
+        f"{summary.episodes} episodes ({wall_s:.0f} s): {summary.goals} goals, "
+        f"{summary.falls} falls; policy {summary.policy_path}, episodes {summary.csv_path}" + _curve(summary)
+    )
+
+
+TRAINERS = {
+    "keeper": Trainer(
+        help="train keeper_q or keeper_dqn on launched shots",
+        description="Train a keeper on launched shots (KeeperTrainConfig). Writes the policy and its card, "
+        "episodes.csv and learning_curve.png into --out; rerunning resumes there.",
+        example_config="configs/keeper_q.yaml",
+        model=KeeperTrainConfig,
+        trainer=("robosoccer.train.keeper", "train_keeper"),
+        announce=_announce_keeper,
+        summarise=_summarise_keeper,
+    ),
+    "kick": Trainer(
+        help="train the learned kick (kick_q) in robosoccer/Kick-v0",
+        description="Train Claes 2009's learned kick (KickTrainConfig). Writes kick_q.npz and its card, "
+        "episodes.csv and learning_curve.png into --out; rerunning resumes there.",
+        example_config="configs/kick_q.yaml",
+        model=KickTrainConfig,
+        trainer=("robosoccer.train.kick", "train_kick"),
+        announce=_announce_kick,
+        summarise=_summarise_kick,
+    ),
+}
+
+
+def add_commands(commands: Commands) -> None:
+    train = commands.add_parser("train", help="train a policy", description="Train a policy from a YAML config.")
+    what = train.add_subparsers(dest="what", required=True, metavar="WHAT")
+    for name, trainer in TRAINERS.items():
+        command = what.add_parser(name, help=trainer.help, description=trainer.description)
+        command.add_argument("--config", required=True, help=f"YAML file, e.g. {trainer.example_config}")
+        command.add_argument("--out", help="run directory (default runs/<config name>)")
+        command.add_argument("--episodes", type=positive_int, help="override the config's episode count")
+        command.add_argument("--no-progress", action="store_true", help="no progress bar")
+        add_set(command)
+        command.set_defaults(handler=train_command)
+
+
+def train_command(args: argparse.Namespace) -> int:
+    trainer = TRAINERS[args.what]
+    config = load(args.config, trainer.model, args.set)
+    if args.episodes:
+        config = config.model_copy(update={"episodes": args.episodes})
+    out = run_dir(args)
+    print(trainer.announce(config, out))
+    module, function = trainer.trainer
+    train = getattr(importlib.import_module(module), function)
+    started = time.perf_counter()
+    summary = train(config, out, progress=not args.no_progress)
+    print(trainer.summarise(summary, time.perf_counter() - started))
+    return 130 if summary.interrupted else 0
