@@ -1,5 +1,6 @@
 """The built-in policies in real duels, and `robosoccer play` as a user meets it."""
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -81,6 +82,37 @@ def test_bad_input_exits_non_zero_with_one_line_and_no_traceback():
     )
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert done.stderr.count("\n") == 1 and "cannot read config /no/such/file.yaml" in done.stderr
+
+
+class _GoneReader:
+    """A stdout whose reader went away: every write fails as a closed pipe does."""
+
+    def write(self, text: str) -> int:
+        raise BrokenPipeError(32, "Broken pipe")
+
+    def flush(self) -> None:
+        raise BrokenPipeError(32, "Broken pipe")
+
+
+def test_a_reader_that_went_away_ends_the_command_quietly_with_0(monkeypatch, capsys):
+    monkeypatch.setattr(sys, "stdout", _GoneReader())
+    assert main(["replay", "info", str(REPO / "replays" / "example.replay")]) == 0
+    assert capsys.readouterr().err == ""  # BrokenPipeError is an OSError, but not the user's error
+
+
+def test_output_into_a_closed_pipe_exits_0_without_a_word():
+    read, write = os.pipe()
+    os.close(read)  # as `| head` does once it has its lines
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "robosoccer.cli", "replay", "info", str(REPO / "replays" / "example.replay")],
+            stdout=write,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+    finally:
+        os.close(write)
+    assert (done.returncode, done.stderr) == (0, "")
 
 
 def _bad_inputs(tmp: Path) -> list[tuple[list[str], str]]:

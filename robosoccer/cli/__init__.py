@@ -9,6 +9,7 @@ with ``set_defaults(handler=...)``; ``main`` parses and runs the handler. Errors
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from robosoccer.cli import bench, experiment, matches, replay, selfplay, train
@@ -31,16 +32,30 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _quiet_stdout() -> None:
+    """Point stdout's file descriptor at /dev/null, so the flush at exit does not hit the closed pipe again."""
+    try:
+        stdout = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):  # a stand-in without a file descriptor: nothing to flush
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, stdout)
+    os.close(devnull)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)  # as given, for the replay's header
     try:
-        return int(args.handler(args))
+        status = int(args.handler(args))
+        sys.stdout.flush()  # here, so that a reader gone away is met below and not at the exit
+        return status
+    except BrokenPipeError:  # the reader went away (e.g. `| head`): nothing left to say; first, as it is an OSError
+        _quiet_stdout()
+        return 0
     except (RobosoccerError, OSError) as error:
         print(f"robosoccer {args.command}: error: {error}", file=sys.stderr)
         return 2
-    except BrokenPipeError:  # the reader went away (e.g. `| head`): nothing left to say
-        return 0
     except KeyboardInterrupt:
         print(f"robosoccer {args.command}: interrupted", file=sys.stderr)
         return 130
