@@ -55,19 +55,19 @@ class Tally:
 
 def compare(variants: dict[str, dict[str, int | float]], duels: int, seed: int = 0) -> dict[str, Tally]:
     """Play ``duels`` seeds in every env in turn; the tallies, the unchanged env's under DEFAULT."""
-    from robosoccer.bench import _env, _policies
+    from robosoccer.bench import make_env, make_policies
     from robosoccer.match import play_duel
 
     players = {}
     for label, settings in {DEFAULT: {}, **variants}.items():
-        env = _env("skill", "truth", max_cycles=900)
+        env = make_env("skill", "truth", max_cycles=900)
         try:
             if settings:
                 env.scene.client.setPhysicsEngineParameter(**settings)
         except TypeError as error:  # PyBullet's message names the unknown keyword or the wrong type
             env.close()
             raise ValueError(f"variant {label!r}: {error}") from None
-        players[label] = (env, *_policies(env, "skill", "scripted"))
+        players[label] = (env, *make_policies(env, "skill", "scripted"))
     tallies = {label: Tally(env.config.control_hz) for label, (env, _, _) in players.items()}
     try:
         for duel_seed in range(seed, seed + duels):

@@ -78,11 +78,11 @@ def _play(env, striker, keeper, steps: int, step: Callable) -> None:
 
 def env_stage_costs(mode: str, source: str, steps: int) -> tuple[float, dict[str, float]]:
     """Microseconds per control step: the whole env.step and each stage of it."""
-    from robosoccer.bench import _env, _policies
+    from robosoccer.bench import make_env, make_policies
     from robosoccer.envs import penalty_obs
 
-    env = _env(mode)
-    striker, keeper = _policies(env, mode, source)
+    env = make_env(mode)
+    striker, keeper = make_policies(env, mode, source)
     totals: collections.Counter = collections.Counter()
     for name in STAGES:
         setattr(env, name, _timed(totals, name, getattr(env, name)))
@@ -123,10 +123,10 @@ def env_stage_costs(mode: str, source: str, steps: int) -> tuple[float, dict[str
 
 def camera_costs(duels: int) -> dict[str, float]:
     """Skill duels with camera perception: their real-time factor and what the keeper's camera rendered."""
-    from robosoccer.bench import _env, _policies
+    from robosoccer.bench import make_env, make_policies
     from robosoccer.match import play_duels
 
-    env = _env("skill", "camera", max_cycles=900)
+    env = make_env("skill", "camera", max_cycles=900)
     camera = env.perception.camera
     counts: collections.Counter = collections.Counter()
     render, out_of_view = camera._render, camera._ball_out_of_view
@@ -147,7 +147,7 @@ def camera_costs(duels: int) -> dict[str, float]:
         return skipped
 
     camera._render, camera._ball_out_of_view = timed_render, counted_out_of_view
-    striker, keeper = _policies(env, "skill", "scripted")
+    striker, keeper = make_policies(env, "skill", "scripted")
     started = time.perf_counter()
     try:
         result = play_duels(env, striker, keeper, duels, seed=0)
@@ -161,10 +161,10 @@ def camera_costs(duels: int) -> dict[str, float]:
 def client_call_counts(mode: str, source: str, steps: int) -> dict[str, float]:
     """The env's PyBullet calls per control step, by function, most first, over ``steps`` control steps
     of the policies ``env_stage_costs`` times (the resets' calls left out)."""
-    from robosoccer.bench import _env, _policies
+    from robosoccer.bench import make_env, make_policies
 
-    env = _env(mode)
-    striker, keeper = _policies(env, mode, source)
+    env = make_env(mode)
+    striker, keeper = make_policies(env, mode, source)
     client = env.scene.client  # one BoundBulletClient, its functions instance attributes every part calls
     counts: collections.Counter = collections.Counter()
     counting = False  # only inside env.step: a reset's calls are not a control step's
@@ -199,10 +199,10 @@ def client_call_counts(mode: str, source: str, steps: int) -> dict[str, float]:
 def contact_counts(duels: int) -> dict[str, float]:
     """Skill duels with truth perception: contact points per physics step by the kind of pair, and how
     many lie apart (positive distance) and how far at most."""
-    from robosoccer.bench import _env, _policies
+    from robosoccer.bench import make_env, make_policies
     from robosoccer.match import play_duels
 
-    env = _env("skill", "truth", max_cycles=900)
+    env = make_env("skill", "truth", max_cycles=900)
     scene, client = env.scene, env.scene.client
     robots = set(scene.robot_ids.values())
     goals = {scene.field.goal_id, scene.field.far_goal_id}
@@ -236,7 +236,7 @@ def contact_counts(duels: int) -> dict[str, float]:
                 widest = max(widest, contact[8])
 
     scene.world.step = counted_step
-    striker, keeper = _policies(env, "skill", "scripted")
+    striker, keeper = make_policies(env, "skill", "scripted")
     try:
         play_duels(env, striker, keeper, duels, seed=0)
     finally:
@@ -258,10 +258,10 @@ def bullet_phase_costs(physics_steps: int = 200) -> dict[str, float]:
     control steps): microseconds per physics step by phase, inclusive of the phases inside it."""
     import pybullet as p
 
-    from robosoccer.bench import _env
+    from robosoccer.bench import make_env
     from robosoccer.sim._quiet import silenced_c_output
 
-    env = _env("joint")
+    env = make_env("joint")
     env.reset(seed=0)
     env.action_space("striker_0").seed(0)
     env.action_space("keeper_0").seed(1)

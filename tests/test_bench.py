@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from robosoccer.bench import TARGETS, _against_targets, table
+from robosoccer.bench import TARGETS, against_targets, table
 from robosoccer.cli import main
 
 
@@ -36,7 +36,7 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
     assert all(t["met"] is None for t in figures["targets"].values())  # tiny samples: no verdict
     assert table(figures).splitlines()[-1].endswith("not judged (quick run)")
     # the same table from a full run's verdicts: each target's line says whether it was met
-    verdicts = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5, ceiling=4.04))
+    verdicts = against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5, ceiling=4.04))
     slow_physics = {**figures["duel_skill_truth"], "bare_real_time_factor": 4.04}
     text = table({**figures, "duel_skill_truth": slow_physics, "targets": verdicts})
     assert "the ceiling: bare physics of the same skill_truth duels ran at 4.0x real time\n" in text
@@ -44,12 +44,12 @@ def test_bench_quick_measures_everything_on_one_trajectory(capsys):
     assert len(lines) == len(TARGETS) and all(line.endswith("NOT met") for line in lines)
     # the truth duel against its ceiling: 1.5x of 4.04x is 0.37 of it; at 1.5x of 1.6x it is met
     assert [line for line in lines if "truth" in line][0].split()[1] == "0.371"
-    met = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5, ceiling=1.6))
+    met = against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5, ceiling=1.6))
     assert met["skill_truth_over_ceiling"]["met"] is True
 
 
 def _figures(over_bare, real_time, reset_ms, memory_mb, train_s, speedup, ceiling=5.0):
-    """What ``_against_targets`` reads of a bench run."""
+    """What ``against_targets`` reads of a bench run."""
     return {
         "quick": False,
         "joint_random": {"env_over_bare": over_bare},
@@ -63,15 +63,15 @@ def _figures(over_bare, real_time, reset_ms, memory_mb, train_s, speedup, ceilin
 
 
 def test_a_full_runs_figures_are_judged_against_each_target_in_its_direction():
-    good = _against_targets(_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9))
-    bad = _against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5))
+    good = against_targets(_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9))
+    bad = against_targets(_figures(1.2, 1.5, 6.0, 11.0, 200.0, 1.5))
     assert set(good) == set(TARGETS)
     assert all(t["met"] is True for t in good.values()) and all(t["met"] is False for t in bad.values())
     # 2 training episodes in 0.45 s scale to 90 s for 400: met, judged on the scaled time
-    assert _against_targets(
+    assert against_targets(
         {**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9), "kick_training": {"wall_s": 0.45, "episodes": 2}}
     )["kick_training_400_s"]["met"]
-    assert _against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9), "quick": True})["reset_ms"]["met"] is None
+    assert against_targets({**_figures(1.05, 6.0, 1.0, 0.5, 100.0, 1.9), "quick": True})["reset_ms"]["met"] is None
 
 
 def test_step_costs_split_a_control_step_into_its_stages_and_bullets_phases():
