@@ -40,9 +40,6 @@ STAGES = (
     "_imu",
     "_observe",
     "_info",
-    "_check_agents",
-    "_joint_targets",
-    "_skill_targets",
     "_rewards",
 )
 
@@ -88,6 +85,7 @@ def env_stage_costs(mode: str, source: str, steps: int) -> tuple[float, dict[str
         setattr(env, name, _timed(totals, name, getattr(env, name)))
     original_sense = penalty_obs.sense
     penalty_obs.sense = _timed(totals, "sense", original_sense)
+    env.mode.targets = _timed(totals, "action mode (checks and targets)", env.mode.targets)
     env.perception.sample = _timed(totals, "perception.sample", env.perception.sample)
     env.perception.estimate = _timed(totals, "perception.estimate", env.perception.estimate)
     for robot in env.scene.robots.values():

@@ -84,7 +84,7 @@ def test_step_costs_split_a_control_step_into_its_stages_and_bullets_phases():
     for mode in ("joint", "skill"):
         whole, costs = step_costs.env_stage_costs(mode, "random", 30)
         assert costs["physics"] > 0 and costs["_observe"] > 0 and costs["sense"] > 0
-        assert ("_joint_targets" if mode == "joint" else "_skill_targets") in costs
+        assert costs["action mode (checks and targets)"] > 0
         timed_stages = sum(v for k, v in costs.items() if k != "not in a stage")
         assert timed_stages <= whole * 1.001  # no stage counted twice
         assert costs["physics"] > 0.5 * whole  # the physics step is most of a control step, in either mode
