@@ -1,5 +1,6 @@
-"""The package's layers, as docs/architecture.md draws them, checked on every import statement in
-robosoccer/ (function-level ones too): a module imports only from its own layer or the layers below."""
+"""The house rules of docs/architecture.md: the package's layers, checked on every import statement in
+robosoccer/ (function-level ones too), so a module imports only from its own layer or the layers below;
+and no module longer than MAX_LINES."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from pathlib import Path
 import robosoccer
 
 PACKAGE = Path(robosoccer.__file__).parent
+MAX_LINES = 400
 
 # Bottom to top. A name is a top-level module or package of robosoccer.
 LAYERS: tuple[frozenset[str], ...] = (
@@ -84,3 +86,15 @@ def test_the_rule_catches_an_upward_import(tmp_path):
     assert len(found) == 2
     assert "agents and envs must not import each other" in found[0]
     assert "sim (layer 1) is below train" in found[1]
+
+
+def too_long(package: Path = PACKAGE) -> dict[str, int]:
+    lengths = {str(p.relative_to(package.parent)): len(p.read_text().splitlines()) for p in package.rglob("*.py")}
+    return {path: n for path, n in sorted(lengths.items()) if n > MAX_LINES}
+
+
+def test_no_module_is_longer_than_the_limit(tmp_path):
+    assert too_long() == {}
+    (tmp_path / "robosoccer").mkdir()
+    (tmp_path / "robosoccer" / "long.py").write_text("x = 1\n" * (MAX_LINES + 1))
+    assert too_long(tmp_path / "robosoccer") == {"robosoccer/long.py": MAX_LINES + 1}
