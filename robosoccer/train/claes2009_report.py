@@ -10,7 +10,7 @@ import numpy as np
 import yaml
 
 from robosoccer.config import Claes2009Config
-from robosoccer.train.plots import _pyplot, save_figure
+from robosoccer.train.plots import pyplot, save_figure
 from robosoccer.train.runs import made_at
 
 SELECTION_LABEL = {"epsilon_soft": "ε-soft", "epsilon_greedy": "ε-greedy", "softmax": "softmax"}
@@ -39,7 +39,7 @@ def _index(summary: dict[str, Any]) -> dict[tuple, dict[str, Any]]:
 
 
 def figures(config: Claes2009Config, summary: dict[str, Any], out: Path) -> list[tuple[str, Path]]:
-    plt = _pyplot()
+    plt = pyplot()
     index = _index(summary)
     made = []
     for algorithm in config.algorithms:

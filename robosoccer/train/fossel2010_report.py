@@ -10,7 +10,7 @@ import numpy as np
 import yaml
 
 from robosoccer.config import Fossel2010Config
-from robosoccer.train.plots import _pyplot, learning_curve, save_figure
+from robosoccer.train.plots import learning_curve, pyplot, save_figure
 from robosoccer.train.runs import made_at
 
 KEEPER_LABEL = {
@@ -22,7 +22,7 @@ SELECTION_LABEL = {"epsilon_greedy": "epsilon-greedy", "softmax": "softmax"}
 
 
 def figures(summary: dict[str, Any], out: Path) -> dict[str, Path]:
-    plt = _pyplot()
+    plt = pyplot()
     paths = {}
     for key, ylabel, name in (
         ("goals", "goals conceded (cumulative)", "fig7_goals.png"),

@@ -9,7 +9,8 @@ from pathlib import Path
 import numpy as np
 
 
-def _pyplot():
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no display); every figure here is drawn through it."""
     import matplotlib
 
     matplotlib.use("Agg")  # no display: draw into files
@@ -34,7 +35,7 @@ def save_figure(fig, path: Path) -> Path:
     tmp = path.with_name(path.name + ".tmp.png")
     fig.savefig(tmp, dpi=110, bbox_inches="tight")
     tmp.replace(path)
-    _pyplot().close(fig)
+    pyplot().close(fig)
     return path
 
 
@@ -42,7 +43,7 @@ def learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 50)
     """Goals conceded (cumulative) and the moving average of the keeper's reward per shot."""
     with Path(csv_path).open(newline="") as handle:
         rows = list(csv.DictReader(handle))
-    plt = _pyplot()
+    plt = pyplot()
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6))
     episodes = [int(r["episode"]) for r in rows]
     left.plot(episodes, [int(r["goals_so_far"]) for r in rows], color="tab:red")
@@ -73,7 +74,7 @@ def kick_learning_curve(csv_path: Path, png_path: Path, title: str, window: int 
     """A kick run: the reward per episode and its moving average; how episodes ended (moving rates)."""
     with Path(csv_path).open(newline="") as handle:
         rows = list(csv.DictReader(handle))
-    plt = _pyplot()
+    plt = pyplot()
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.6))
     episodes = [int(r["episode"]) for r in rows]
     rewards = [float(r["reward"]) for r in rows]

@@ -11,7 +11,7 @@ import yaml
 
 from robosoccer.config import Rspso2020Config
 from robosoccer.train.optimisers import OPTIMISER_NAMES, OPTIMISERS, markdown_table
-from robosoccer.train.plots import _pyplot, save_figure
+from robosoccer.train.plots import pyplot, save_figure
 from robosoccer.train.runs import made_at
 
 OPPONENT_LABEL = {"empty": "empty goal (keeper aside)", "keeper_rules": "against keeper_rules"}
@@ -19,7 +19,7 @@ OPPONENT_COLOUR = {"empty": "tab:blue", "keeper_rules": "tab:red"}
 
 
 def figure(config: Rspso2020Config, summary: dict[str, Any], path: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     fig, axis = plt.subplots(figsize=(7, 4.2))
     distances = np.array(config.distances_m)
     dodge = 0.012 * (distances.max() - distances.min() or 1.0)  # side by side, so equal rates stay visible

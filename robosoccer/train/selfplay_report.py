@@ -17,7 +17,7 @@ from typing import Any
 
 from robosoccer.agents.policy_files import write_atomically
 from robosoccer.train.duel_jobs import run_duel_job
-from robosoccer.train.plots import _pyplot, save_figure
+from robosoccer.train.plots import pyplot, save_figure
 from robosoccer.train.stats import wilson_interval
 
 ROLE_COLOURS = {"striker": "#1f5fbf", "keeper": "#c0309a"}  # the robots' team colours
@@ -32,7 +32,7 @@ def league_markdown(run) -> str:
 
 
 def league_figure(run, path: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     table = run.league.table()[::-1]
     fig, axis = plt.subplots(figsize=(7, 0.35 * len(table) + 1.2))
     bars = axis.barh([m.id for m in table], [m.rating for m in table], color=[ROLE_COLOURS[m.role] for m in table])
@@ -50,7 +50,7 @@ def league_figure(run, path: Path) -> Path:
 def ratings_figure(run, path: Path) -> Path:
     with (run.dir / "ratings.csv").open(newline="") as handle:
         rows = list(csv.DictReader(handle))
-    plt = _pyplot()
+    plt = pyplot()
     fig, axis = plt.subplots(figsize=(8, 4.2))
     for member in run.league.members:
         points = [(int(r["phase"]), float(r["rating"])) for r in rows if r["member"] == member.id]
