@@ -1,24 +1,20 @@
 """``robosoccer train keeper``: one keeper (``keeper_q`` or ``keeper_dqn``) learning from launched shots.
 
-The run directory gets, as it goes: ``checkpoint/`` (the learner as it is, and for the DQN its buffer
-and optimiser), rewritten atomically every ``checkpoint_every`` episodes; the policy (``keeper_q.npz``
-or ``keeper_dqn.safetensors``) and its JSON card: the latest checkpoint, or with ``validation_shots``
-the checkpoint that kept out most on-target validation shots (greedy, checked every ``validation_every``
-episodes on shots of their own list, ``validation.csv``); ``episodes.csv``, one row per training shot,
-flushed as it is written; ``progress.json`` (episodes done, the validation record, the config); and at
-the end ``learning_curve.png``. Rerunning with the same config in the same directory resumes after the
-last checkpoint (rows written after it are dropped and replayed, so the result is the same as an
-uninterrupted run). Ctrl-C (SIGINT) lets the shot in play finish, writes a checkpoint and stops; a
-second Ctrl-C stops at once, keeping the last periodic checkpoint.
+The run directory is the training loop's (robosoccer.train.loop): ``episodes.csv`` has one row per
+training shot; ``checkpoint/`` holds the learner (and for the DQN its buffer and optimiser,
+``training_state.safetensors``); the policy is ``keeper_q.npz`` or ``keeper_dqn.safetensors`` with its
+JSON card: the latest checkpoint, or with ``validation_shots`` the checkpoint that kept out most
+on-target validation shots (greedy, checked every ``validation_every`` episodes on shots of their own
+list, ``validation.csv``). Shot ``i`` comes from ``shot_rng(shot_seed, i)`` and plays with ``seed``
+(robosoccer.train.drill).
 """
 
 from __future__ import annotations
 
-import csv
-import json
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
 from robosoccer.agents.keeper_q import QKeeper
@@ -26,8 +22,10 @@ from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import KeeperTrainConfig
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.rules.shots import draw_shot, shot_rng
-from robosoccer.train.drill import ShotResult, play_shot
-from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
+from robosoccer.train.drill import ShotResult
+from robosoccer.train.learners import DQNKeeperLearner, QKeeperLearner
+from robosoccer.train.loop import Course, Episode, train
+from robosoccer.train.runs import one_run_at_a_time
 
 CSV_FIELDS = (
     "episode",
@@ -69,14 +67,6 @@ def policy_path(run_dir: Path, agent: str) -> Path:
     return run_dir / f"{agent}{POLICY_SUFFIX[agent]}"
 
 
-def _training_state_path(run_dir: Path) -> Path:
-    return run_dir / "checkpoint" / "training_state.safetensors"
-
-
-def _checkpoint_path(run_dir: Path, agent: str) -> Path:
-    return run_dir / "checkpoint" / policy_path(run_dir, agent).name
-
-
 @dataclass
 class Record:
     """What a run has done so far (saved in progress.json)."""
@@ -88,77 +78,80 @@ class Record:
     validations: list[dict[str, float]] = field(default_factory=list)
 
 
-def _card(config: KeeperTrainConfig, record: Record, episodes: int) -> dict:
-    return {
-        "training": config.model_dump(mode="json"),
-        "seed": config.seed,
-        "episodes": episodes,
-        "goals_conceded_in_training": record.goals,
-        "validation_save_rate": record.best_validation,
-    }
+class KeeperCourse(Course):
+    """Training shots from the config's shot list; validation on the validation shot list."""
 
+    unit = "shot"
+    csv_fields = CSV_FIELDS
+    config: KeeperTrainConfig
+    record: Record
 
-def _checkpoint(learner, run_dir: Path, config: KeeperTrainConfig, record: Record) -> None:
-    learner.save(_checkpoint_path(run_dir, config.agent), **_card(config, record, record.episodes_done))
-    if isinstance(learner, DQNKeeper):
-        learner.save_training_state(_training_state_path(run_dir))
-    if not config.validation_shots:  # the policy is the latest learner
-        learner.save(policy_path(run_dir, config.agent), **_card(config, record, record.episodes_done))
-    progress = {**asdict(record), "config": config.model_dump(mode="json")}
-    write_atomically(run_dir / "progress.json", (json.dumps(progress, indent=2) + "\n").encode())
+    def __init__(self, config: KeeperTrainConfig) -> None:
+        agent = make_learner(config)
+        learner = QKeeperLearner(agent) if isinstance(agent, QKeeper) else DQNKeeperLearner(agent)
+        super().__init__(config, learner, Record)
+        self.policy_name = config.agent + POLICY_SUFFIX[config.agent]
 
+    @property
+    def validations(self) -> int:
+        return self.config.validation_shots
 
-def _validate(learner, env: PenaltyEnv, config: KeeperTrainConfig, record: Record, run_dir: Path) -> None:
-    """Greedy play on the validation shots; the best so far becomes the policy."""
-    learner.learning = False
-    try:
-        results = [
-            play_shot(
+    def start(self, rows: list[dict[str, Any]]) -> None:
+        """Nothing to do: the goals conceded so far are in the record."""
+
+    def make_env(self) -> PenaltyEnv:
+        return PenaltyEnv(self.config.env, max_cycles=self.config.max_cycles)
+
+    def play(self, env: PenaltyEnv, index: int) -> tuple[ShotResult, dict[str, Any]]:
+        c = self.config
+        shot = draw_shot(shot_rng(c.shot_seed, index), c.env.shots)
+        result: ShotResult = self.learner.act(env, Episode(index, c.seed, shot))
+        self.record.goals += result.conceded
+        row = result.row()
+        return result, {
+            **{k: row[k] for k in CSV_FIELDS if k in row},
+            "episode": index + 1,
+            "conceded": int(result.conceded),
+            "goals_so_far": self.record.goals,
+            **self.learner.diagnostics(),
+        }
+
+    def postfix(self, result: ShotResult, episodes: int) -> dict[str, Any]:
+        return {"goals": self.record.goals, "rate": f"{self.record.goals / episodes:.2f}"}
+
+    def validate(self, env: PenaltyEnv, run_dir: Path, rows: list[dict[str, Any]]) -> None:
+        """Greedy play on the validation shots; the best so far becomes the policy."""
+        c, record = self.config, self.record
+        results: list[ShotResult] = [
+            self.learner.act(
                 env,
-                learner,
-                draw_shot(shot_rng(config.validation_shot_seed, i), config.env.shots),
-                i,
-                config.validation_shot_seed,
+                Episode(i, c.validation_shot_seed, draw_shot(shot_rng(c.validation_shot_seed, i), c.env.shots)),
+                learn=False,
             )
-            for i in range(config.validation_shots)
+            for i in range(c.validation_shots)
         ]
-    finally:
-        learner.learning = True
-    on_target = [r for r in results if r.on_target]
-    rate = sum(not r.conceded for r in on_target) / max(1, len(on_target))
-    record.validations.append({"episode": record.episodes_done, "save_rate": rate})
-    if record.best_validation is None or rate > record.best_validation:
-        record.best_validation, record.best_episode = rate, record.episodes_done
-        learner.save(policy_path(run_dir, config.agent), **_card(config, record, record.episodes_done))
+        on_target = [r for r in results if r.on_target]
+        rate = sum(not r.conceded for r in on_target) / max(1, len(on_target))
+        record.validations.append({"episode": record.episodes_done, "save_rate": rate})
+        if record.best_validation is None or rate > record.best_validation:
+            record.best_validation, record.best_episode = rate, record.episodes_done
+            self.learner.save(run_dir / self.policy_name, **self.card(rows))
+        lines = ["episode,save_rate"] + [f"{v['episode']},{v['save_rate']:.4f}" for v in record.validations]
+        write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
 
+    def card(self, rows: list[dict[str, Any]]) -> dict[str, Any]:
+        return {
+            "training": self.config.model_dump(mode="json"),
+            "seed": self.config.seed,
+            "episodes": self.record.episodes_done,
+            "goals_conceded_in_training": self.record.goals,
+            "validation_save_rate": self.record.best_validation,
+        }
 
-def _resume(learner, run_dir: Path, config: KeeperTrainConfig) -> Record:
-    progress_path = run_dir / "progress.json"
-    if not progress_path.exists():
-        return Record()
-    try:
-        progress = json.loads(progress_path.read_text())
-        saved_config = dict(progress.pop("config"))
-        record = Record(**progress)
-    except (ValueError, KeyError, TypeError) as error:
-        raise RunDirError(f"{progress_path}: damaged ({error}); delete the run directory to start afresh") from None
-    # The same run, perhaps to be extended to more episodes.
-    saved_config.pop("episodes", None)
-    if saved_config != config.model_dump(mode="json", exclude={"episodes"}):
-        raise RunDirError(f"{run_dir} holds a run with another config: pick a new --out directory or delete it")
-    if record.episodes_done:
-        saved = type(learner).load(_checkpoint_path(run_dir, config.agent))
-        if isinstance(learner, QKeeper):
-            learner.table = saved.table
-        else:
-            learner.network.load_state_dict(saved.network.state_dict())
-            learner.load_training_state(_training_state_path(run_dir))
-    return record
+    def curve(self, csv_path: Path, png_path: Path) -> Path:
+        from robosoccer.train.plots import learning_curve
 
-
-def _write_validation_csv(run_dir: Path, record: Record) -> None:
-    lines = ["episode,save_rate"] + [f"{v['episode']},{v['save_rate']:.4f}" for v in record.validations]
-    write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
+        return learning_curve(csv_path, png_path, f"{self.config.agent} training")
 
 
 @one_run_at_a_time
@@ -169,74 +162,8 @@ def train_keeper(
     on_episode: Callable[[ShotResult], None] | None = None,
 ) -> TrainSummary:
     """Train (or resume training) in ``run_dir``; returns where everything went."""
-    from tqdm import tqdm
-
-    run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    learner = make_learner(config)
-    record = _resume(learner, run_dir, config)
-    done, goals = record.episodes_done, record.goals
-    csv_path = run_dir / "episodes.csv"
-    rows = read_rows(csv_path, done)
-    env = PenaltyEnv(config.env, max_cycles=config.max_cycles)
-    interrupted = False
-    with csv_path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=CSV_FIELDS)
-        writer.writeheader()
-        writer.writerows(rows)
-        handle.flush()
-        bar = tqdm(
-            total=config.episodes,
-            initial=done,
-            desc=f"train {config.agent}",
-            unit="shot",
-            disable=not progress,
-            dynamic_ncols=True,
-        )
-        episode = done
-        try:
-            with stop_on_sigint() as stop:
-                while episode < config.episodes and not stop.requested:
-                    epsilon = learner.epsilon() if isinstance(learner, DQNKeeper) else None
-                    shot = draw_shot(shot_rng(config.shot_seed, episode), config.env.shots)
-                    result = play_shot(env, learner, shot, episode, config.seed)
-                    goals += result.conceded
-                    episode += 1
-                    row = result.row()
-                    cumulated = learner.cumulated_q() if isinstance(learner, QKeeper) else ""
-                    writer.writerow(
-                        {
-                            **{k: row[k] for k in CSV_FIELDS if k in row},
-                            "episode": episode,
-                            "conceded": int(result.conceded),
-                            "goals_so_far": goals,
-                            "cumulated_q": cumulated,
-                            "epsilon": "" if epsilon is None else round(epsilon, 4),
-                        }
-                    )
-                    handle.flush()
-                    if on_episode is not None:
-                        on_episode(result)
-                    bar.update(1)
-                    bar.set_postfix(goals=goals, rate=f"{goals / episode:.2f}")
-                    record.episodes_done, record.goals = episode, goals
-                    if config.validation_shots and (
-                        episode % config.validation_every == 0 or episode == config.episodes
-                    ):
-                        _validate(learner, env, config, record, run_dir)
-                        _write_validation_csv(run_dir, record)
-                    if episode % config.checkpoint_every == 0 or episode == config.episodes:
-                        _checkpoint(learner, run_dir, config, record)
-                if stop.requested and episode < config.episodes:
-                    interrupted = True
-                    _checkpoint(learner, run_dir, config, record)
-                    bar.write(f"stopped after {episode} shots: checkpoint in {run_dir}; run again to resume")
-        finally:
-            bar.close()
-            env.close()
-    curve = None
-    if not interrupted:
-        from robosoccer.train.plots import learning_curve
-
-        curve = learning_curve(csv_path, run_dir / "learning_curve.png", f"{config.agent} training")
-    return TrainSummary(episode, goals, policy_path(run_dir, config.agent), csv_path, curve, interrupted)
+    course = KeeperCourse(config)
+    done = train(course, Path(run_dir), progress, on_episode)
+    return TrainSummary(
+        done.episodes, course.record.goals, done.policy_path, done.csv_path, done.curve_path, done.interrupted
+    )

@@ -1,29 +1,21 @@
 """``robosoccer train kick``: one learned kick (Claes 2009) trained in ``robosoccer/Kick-v0``.
 
-The run directory gets, as it goes:
-- ``checkpoint/kick_q.npz`` (the table with its visit counts, and its card), rewritten atomically
-  every ``checkpoint_every`` episodes;
-- ``kick_q.npz`` + ``kick_q.json``, the policy: the latest checkpoint, or with ``validation_episodes``
-  the checkpoint whose greedy replays (checked every ``validation_every`` episodes, ``validation.csv``)
-  earned the highest mean reward. Replaying greedily is what the kick controller does, and it can
-  differ from the late training episodes: a bucketed state hides where in its bucket each joint is, so
-  one move from one state can lead to different states;
-- ``episodes.csv``, one row per episode (reward and each of its terms, outcome, the ball's top speed,
-  distance and straightness, epsilon), flushed as it is written;
-- ``progress.json`` (episodes done, the wall time they took, the validations, the config), and at the
-  end ``learning_curve.png``.
+The run directory is the training loop's (robosoccer.train.loop): ``episodes.csv`` has one row per
+episode (reward and each of its terms, outcome, the ball's top speed, distance and straightness,
+epsilon, the table's size); ``checkpoint/kick_q.npz`` holds the table with its visit counts; the policy
+``kick_q.npz`` + ``kick_q.json`` is the latest checkpoint, or with ``validation_episodes`` the checkpoint
+whose greedy replays (every ``validation_every`` episodes, ``validation.csv``) earned the highest mean
+reward. Replaying greedily is what the kick controller does, and it can differ from the late training
+episodes: a bucketed state hides where in its bucket each joint is, so one move from one state can lead
+to different states. ``progress.json`` also keeps the wall time the episodes took.
 
 Seeds: episode ``i`` explores with ``default_rng([seed, i])`` and resets the env with
 ``episode_seed(seed, i)``; replay ``j`` of a validation breaks ties with ``default_rng([validation_seed,
-j])``. A run resumed from its last checkpoint (rerun the same command in the same directory: rows after
-the checkpoint are dropped and replayed) ends exactly as an uninterrupted one. Ctrl-C lets the episode
-in play finish, writes a checkpoint and stops.
+j])`` and resets with ``episode_seed(validation_seed, j)``.
 """
 
 from __future__ import annotations
 
-import csv
-import json
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
@@ -36,9 +28,9 @@ from robosoccer.agents.kick_q import KickEpisode, KickLearner
 from robosoccer.agents.policy_files import write_atomically
 from robosoccer.config import KickTrainConfig
 from robosoccer.envs.kick import TERMS, KickEnv
-from robosoccer.learning.qtable import QTable, QTableError
-from robosoccer.train.drill import episode_seed
-from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
+from robosoccer.train.learners import KickQLearner
+from robosoccer.train.loop import Course, Episode, train
+from robosoccer.train.runs import one_run_at_a_time
 
 CSV_FIELDS = (
     "episode",
@@ -79,54 +71,11 @@ class KickRecord:
     best: dict[str, float] | None = None
 
 
-def _checkpoint_path(run_dir: Path) -> Path:
-    return run_dir / "checkpoint" / POLICY_NAME
-
-
-def _card(config: KickTrainConfig, record: KickRecord, rows: list[dict]) -> dict[str, Any]:
-    recent = rows[-50:]
-    return {
-        "training": config.model_dump(mode="json"),
-        "seed": config.seed,
-        "episodes": record.episodes_done,
-        "mean_reward_last_50": float(np.mean([float(r["reward"]) for r in recent])) if recent else None,
-        "goal_rate_last_50": float(np.mean([r["outcome"] == "goal" for r in recent])) if recent else None,
-    }
-
-
-def _resume(run_dir: Path, config: KickTrainConfig) -> tuple[KickLearner, KickRecord]:
-    learner = KickLearner(config.learner, env_settings=config.env)
-    progress_path = run_dir / "progress.json"
-    if not progress_path.exists():
-        return learner, KickRecord()
-    try:
-        progress = json.loads(progress_path.read_text())
-        saved_config = dict(progress.pop("config"))
-        record = KickRecord(**progress)
-    except (ValueError, KeyError, TypeError) as error:
-        raise RunDirError(f"{progress_path}: damaged ({error}); delete the run directory to start afresh") from None
-    saved_config.pop("episodes", None)  # the same run may be extended to more episodes
-    if saved_config != config.model_dump(mode="json", exclude={"episodes"}):
-        raise RunDirError(f"{run_dir} holds a run with another config: pick a new --out directory or delete it")
-    if record.episodes_done:
-        try:
-            learner.table = QTable.load(_checkpoint_path(run_dir), n_actions=learner.table.n_actions)
-        except QTableError as error:
-            raise RunDirError(f"{error}; delete the run directory to start afresh") from None
-    return learner, record
-
-
 def validate_greedy(learner: KickLearner, env: KickEnv, config: KickTrainConfig, episode: int) -> dict[str, float]:
     """Replay the table greedily ``validation_episodes`` times; the figures of those replays."""
-    replays = [
-        learner.run_episode(
-            env,
-            np.random.default_rng([config.validation_seed, j]),
-            episode,
-            learn=False,
-            seed=episode_seed(config.validation_seed, j),
-        )
-        for j in range(config.validation_episodes)
+    player = KickQLearner(learner)
+    replays: list[KickEpisode] = [
+        player.act(env, Episode(j, config.validation_seed), learn=False) for j in range(config.validation_episodes)
     ]
     return {
         "episode": episode,
@@ -137,29 +86,84 @@ def validate_greedy(learner: KickLearner, env: KickEnv, config: KickTrainConfig,
     }
 
 
-def _checkpoint(
-    learner: KickLearner, run_dir: Path, config: KickTrainConfig, record: KickRecord, rows: list[dict]
-) -> None:
-    card = _card(config, record, rows)
-    learner.save(_checkpoint_path(run_dir), **card)
-    if not config.validation_episodes:
-        learner.save(run_dir / POLICY_NAME, **card)
-    progress = {**asdict(record), "wall_s": round(record.wall_s, 2), "config": config.model_dump(mode="json")}
-    write_atomically(run_dir / "progress.json", (json.dumps(progress, indent=2) + "\n").encode())
+class KickCourse(Course):
+    """Training episodes seeded by the config's seed; validation by greedy replays."""
 
+    unit = "episode"
+    csv_fields = CSV_FIELDS
+    policy_name = POLICY_NAME
+    config: KickTrainConfig
+    record: KickRecord
+    learner: KickQLearner
 
-def _validate(
-    learner: KickLearner, env: KickEnv, config: KickTrainConfig, record: KickRecord, run_dir: Path, rows: list[dict]
-) -> None:
-    result = validate_greedy(learner, env, config, record.episodes_done)
-    record.validations.append(result)
-    if record.best is None or result["mean_reward"] > record.best["mean_reward"]:
-        record.best = result
-        learner.save(run_dir / POLICY_NAME, **_card(config, record, rows), validation=result)
-    lines = [",".join(VALIDATION_FIELDS)] + [
-        ",".join(f"{v[k]:.4f}" if k != "episode" else str(v[k]) for k in VALIDATION_FIELDS) for v in record.validations
-    ]
-    write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
+    def __init__(self, config: KickTrainConfig) -> None:
+        super().__init__(config, KickQLearner(KickLearner(config.learner, env_settings=config.env)), KickRecord)
+        self.goals = self.falls = 0
+        self.wall_before_s, self.started = 0.0, time.perf_counter()
+
+    @property
+    def validations(self) -> int:
+        return self.config.validation_episodes
+
+    def start(self, rows: list[dict[str, Any]]) -> None:
+        self.wall_before_s, self.started = self.record.wall_s, time.perf_counter()
+        self.goals = sum(r["outcome"] == "goal" for r in rows)
+        self.falls = sum(r["outcome"] == "fallen" for r in rows)
+
+    def make_env(self) -> KickEnv:
+        return KickEnv(self.config.env)
+
+    def play(self, env: KickEnv, index: int) -> tuple[KickEpisode, dict[str, Any]]:
+        result: KickEpisode = self.learner.act(env, Episode(index, self.config.seed))
+        self.goals += result.outcome == "goal"
+        self.falls += result.outcome == "fallen"
+        row = {
+            **result.row(),
+            "episode": index + 1,
+            "goals_so_far": self.goals,
+            "falls_so_far": self.falls,
+            **self.learner.diagnostics(),
+        }
+        return result, row
+
+    def postfix(self, result: KickEpisode, episodes: int) -> dict[str, Any]:
+        return {"reward": f"{result.reward:.0f}", "goals": self.goals, "falls": self.falls}
+
+    def validate(self, env: KickEnv, run_dir: Path, rows: list[dict[str, Any]]) -> None:
+        record = self.record
+        result = validate_greedy(self.learner.agent, env, self.config, record.episodes_done)
+        record.validations.append(result)
+        if record.best is None or result["mean_reward"] > record.best["mean_reward"]:
+            record.best = result
+            self.learner.save(run_dir / POLICY_NAME, **self.card(rows), validation=result)
+        lines = [",".join(VALIDATION_FIELDS)] + [
+            ",".join(f"{v[k]:.4f}" if k != "episode" else str(v[k]) for k in VALIDATION_FIELDS)
+            for v in record.validations
+        ]
+        write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
+
+    def card(self, rows: list[dict[str, Any]]) -> dict[str, Any]:
+        recent = rows[-50:]
+        return {
+            "training": self.config.model_dump(mode="json"),
+            "seed": self.config.seed,
+            "episodes": self.record.episodes_done,
+            "mean_reward_last_50": float(np.mean([float(r["reward"]) for r in recent])) if recent else None,
+            "goal_rate_last_50": float(np.mean([r["outcome"] == "goal" for r in recent])) if recent else None,
+        }
+
+    def progress(self) -> dict[str, Any]:
+        self.record.wall_s = self.wall_before_s + time.perf_counter() - self.started
+        return {
+            **asdict(self.record),
+            "wall_s": round(self.record.wall_s, 2),
+            "config": self.config.model_dump(mode="json"),
+        }
+
+    def curve(self, csv_path: Path, png_path: Path) -> Path:
+        from robosoccer.train.plots import kick_learning_curve
+
+        return kick_learning_curve(csv_path, png_path, "kick_q training")
 
 
 @one_run_at_a_time
@@ -170,77 +174,8 @@ def train_kick(
     on_episode: Callable[[KickEpisode], None] | None = None,
 ) -> KickTrainSummary:
     """Train (or resume training) in ``run_dir``; returns where everything went."""
-    from tqdm import tqdm
-
-    run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    learner, record = _resume(run_dir, config)
-    wall_before_s, started = record.wall_s, time.perf_counter()
-    csv_path = run_dir / "episodes.csv"
-    rows = read_rows(csv_path, record.episodes_done)
-    goals = sum(r["outcome"] == "goal" for r in rows)
-    falls = sum(r["outcome"] == "fallen" for r in rows)
-    env = KickEnv(config.env)
-    interrupted = False
-    episode = record.episodes_done
-    with csv_path.open("w", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=CSV_FIELDS)
-        writer.writeheader()
-        writer.writerows(rows)
-        handle.flush()
-        bar = tqdm(
-            total=config.episodes,
-            initial=episode,
-            desc="train kick_q",
-            unit="episode",
-            disable=not progress,
-            dynamic_ncols=True,
-        )
-        try:
-            with stop_on_sigint() as stop:
-                while episode < config.episodes and not stop.requested:
-                    result = learner.run_episode(
-                        env,
-                        np.random.default_rng([config.seed, episode]),
-                        episode,
-                        seed=episode_seed(config.seed, episode),
-                    )
-                    episode += 1
-                    goals += result.outcome == "goal"
-                    falls += result.outcome == "fallen"
-                    row = {
-                        **result.row(),
-                        "episode": episode,
-                        "goals_so_far": goals,
-                        "falls_so_far": falls,
-                        "states": len(learner.table),
-                    }
-                    writer.writerow(row)
-                    handle.flush()
-                    rows.append(row)
-                    if on_episode is not None:
-                        on_episode(result)
-                    bar.update(1)
-                    bar.set_postfix(reward=f"{result.reward:.0f}", goals=goals, falls=falls)
-                    record.episodes_done = episode
-                    if config.validation_episodes and (
-                        episode % config.validation_every == 0 or episode == config.episodes
-                    ):
-                        _validate(learner, env, config, record, run_dir, rows)
-                    if episode % config.checkpoint_every == 0 or episode == config.episodes:
-                        record.wall_s = wall_before_s + time.perf_counter() - started
-                        _checkpoint(learner, run_dir, config, record, rows)
-                if stop.requested and episode < config.episodes:
-                    interrupted = True
-                    record.wall_s = wall_before_s + time.perf_counter() - started
-                    _checkpoint(learner, run_dir, config, record, rows)
-                    bar.write(f"stopped after {episode} episodes: checkpoint in {run_dir}; run again to resume")
-        finally:
-            bar.close()
-            env.close()
-    curve = None
-    if not interrupted:
-        from robosoccer.train.plots import kick_learning_curve
-
-        curve = kick_learning_curve(csv_path, run_dir / "learning_curve.png", "kick_q training")
-    return KickTrainSummary(episode, goals, falls, run_dir / POLICY_NAME, csv_path, curve, interrupted)
+    course = KickCourse(config)
+    done = train(course, Path(run_dir), progress, on_episode)
+    return KickTrainSummary(
+        done.episodes, course.goals, course.falls, done.policy_path, done.csv_path, done.curve_path, done.interrupted
+    )
