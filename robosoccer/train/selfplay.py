@@ -17,11 +17,14 @@ the batch after the last checkpoint; rows written after it are dropped and playe
 duel's seed and every opponent draw derive from the config's seed, the phase and the batch, and the
 learner is frozen within a batch, so a resumed run, or one on more workers or on Ray, produces the
 same league, byte for byte in its CSVs.
+
+The learners are self-play's adapters (``loop.BatchLearner``, robosoccer/train/learners.py): frozen
+copies play in the backend's workers, the learner takes their updates; ``state.json``, the config, the
+CSVs and TensorBoard are kept by robosoccer/train/selfplay_files.py.
 """
 
 from __future__ import annotations
 
-import csv
 import json
 import sys
 from dataclasses import asdict, dataclass, field
@@ -29,32 +32,22 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from robosoccer.agents.keeper_dqn import DQNKeeper
+from robosoccer.agents.keeper_q import QKeeper
 from robosoccer.agents.policy_files import POLICY_DIR, write_atomically
 from robosoccer.agents.registry import POLICIES
+from robosoccer.agents.striker_q import QStriker
 from robosoccer.config import SelfPlayConfig
 from robosoccer.train.backends import LocalBackend, RayBackend
-from robosoccer.train.duel_jobs import LEARNERS, SUFFIX, DuelJob, close_envs, learner_spec, run_duel_job
+from robosoccer.train.duel_jobs import SUFFIX, DuelJob, close_envs, learner_spec, run_duel_job
 from robosoccer.train.league import ROLES, League, Member
-from robosoccer.train.runs import RunDirError, one_run_at_a_time, read_rows, stop_on_sigint
+from robosoccer.train.learners import BATCH_LEARNERS, batch_learner
+from robosoccer.train.loop import BatchLearner
+from robosoccer.train.runs import RunDirError, one_run_at_a_time, stop_on_sigint
+from robosoccer.train.selfplay_files import Logs, RunState, claim_run_dir
 
-EPISODE_FIELDS = ("phase", "batch", "duel", "learning", "striker", "keeper", "seed", "outcome", "learner_reward")
-EVALUATION_FIELDS = ("phase", "striker", "keeper", "seed", "outcome")
-RATING_FIELDS = ("phase", "member", "role", "rating", "games")
 OTHER = {"striker": "keeper", "keeper": "striker"}
-
-
-@dataclass
-class RunState:
-    phase: int = 0
-    batch: int = 0
-    duels_done: int = 0  # training duels, over all phases (TensorBoard's step)
-    checkpoint: int = 0
-    league: dict[str, Any] = field(default_factory=dict)
-    learner_files: dict[str, str] = field(default_factory=dict)  # role -> file in learners/
-    dqn_episodes: int = 0
-    rows: dict[str, int] = field(default_factory=lambda: {"episodes": 0, "evaluations": 0, "ratings": 0})
 
 
 @dataclass
@@ -79,25 +72,18 @@ def _duel_seed(config: SelfPlayConfig, phase: int, batch: int, duel: int) -> int
     return int(np.random.SeedSequence(config.seed, spawn_key=(phase, batch, duel)).generate_state(1)[0])
 
 
-def _new_learner(config: SelfPlayConfig, role: str):
+def _new_learner(config: SelfPlayConfig, role: str) -> BatchLearner:
     kind = learner_kind(config, role)
+    agent: QStriker | QKeeper | DQNKeeper
     if role == "striker":
-        learner = LEARNERS[kind](config.striker.q, learning=True)
-        init = config.striker.init
+        agent, init = QStriker(config.striker.q, learning=True), config.striker.init
+    elif kind == "keeper_q":
+        agent, init = QKeeper(config.keeper.q, learning=True), config.keeper.init
     else:
-        settings = config.keeper.q if kind == "keeper_q" else config.keeper.dqn
-        learner = (
-            LEARNERS[kind](settings, learning=True)
-            if kind == "keeper_q"
-            else LEARNERS[kind](settings, learning=True, seed=config.seed)
-        )
-        init = config.keeper.init
+        agent, init = DQNKeeper(config.keeper.dqn, learning=True, seed=config.seed), config.keeper.init
     if init is None:
-        return learner
-    path = POLICY_DIR / f"{kind}{SUFFIX[kind]}" if init == "shipped" else Path(init)
-    loaded = LEARNERS[kind].load(path)
-    loaded.learning = True
-    return loaded
+        return batch_learner(kind, agent)
+    return BATCH_LEARNERS[kind].load(POLICY_DIR / f"{kind}{SUFFIX[kind]}" if init == "shipped" else Path(init))
 
 
 def _check_baselines(config: SelfPlayConfig) -> None:
@@ -119,7 +105,7 @@ class SelfPlayRun:
         self.env_json = config.env.model_dump_json()
         self.state = RunState()
         self.league = League(k=config.elo_k)
-        self.learners: dict[str, Any] = {}
+        self.learners: dict[str, BatchLearner] = {}
 
     # --- checkpoints ---------------------------------------------------------------------------------
     def _learner_file(self, role: str, checkpoint: int) -> Path:
@@ -135,10 +121,8 @@ class SelfPlayRun:
         s.checkpoint += 1
         for role, learner in self.learners.items():
             path = self._learner_file(role, s.checkpoint)
-            learner.save(path, selfplay_checkpoint=s.checkpoint)
+            learner.save(path, state=self._dqn_state_file(s.checkpoint), selfplay_checkpoint=s.checkpoint)
             s.learner_files[role] = path.name
-            if hasattr(learner, "save_training_state"):
-                learner.save_training_state(self._dqn_state_file(s.checkpoint))
         s.league = self.league.to_dict()
         write_atomically(self.dir / "state.json", (json.dumps(asdict(s), indent=2) + "\n").encode())
         for old in (self.dir / "learners").iterdir():
@@ -156,12 +140,9 @@ class SelfPlayRun:
         except (ValueError, KeyError, TypeError) as error:
             raise RunDirError(f"{path}: damaged ({error}); delete the run directory to start afresh") from None
         for role in ROLES:
-            kind = learner_kind(self.config, role)
-            learner = LEARNERS[kind].load(self.dir / "learners" / self.state.learner_files[role])
-            learner.learning = True
-            if hasattr(learner, "load_training_state"):
-                learner.load_training_state(self._dqn_state_file(self.state.checkpoint))
-            self.learners[role] = learner
+            self.learners[role] = BATCH_LEARNERS[learner_kind(self.config, role)].load(
+                self.dir / "learners" / self.state.learner_files[role], self._dqn_state_file(self.state.checkpoint)
+            )
 
     def _start(self) -> None:
         c = self.config
@@ -189,14 +170,13 @@ class SelfPlayRun:
     def member_spec(self, member: Member) -> dict[str, Any]:
         if member.kind == "baseline":
             return {"baseline": member.id}
+        assert member.file is not None  # a checkpoint's file, in league/
         return learner_spec(learner_kind(self.config, member.role), self.dir / member.file)
 
     def _learning_spec(self, role: str) -> dict[str, Any]:
         """The learner as of the last checkpoint (every batch starts right after one), exploring."""
-        learner = self.learners[role]
-        extra = {"episodes": learner.episodes} if hasattr(learner, "episodes") else {}
         path = self.dir / "learners" / self.state.learner_files[role]
-        return learner_spec(learner_kind(self.config, role), path, learning=True, **extra)
+        return learner_spec(learner_kind(self.config, role), path, learning=True, **self.learners[role].spec_extra())
 
     def opponents_for_batch(self, phase: int, batch: int) -> list[Member]:
         """Who the learner meets in each duel of a batch (drawn from the batch's own Generator)."""
@@ -207,8 +187,10 @@ class SelfPlayRun:
         rng = np.random.default_rng([c.seed, phase, batch, 1])
         chosen = []
         for _ in range(c.batch_duels):
-            latest = newest is not None and rng.random() < c.latest_share
-            chosen.append(newest if latest else pool[int(rng.integers(len(pool)))])
+            if newest is not None and rng.random() < c.latest_share:
+                chosen.append(newest)
+            else:
+                chosen.append(pool[int(rng.integers(len(pool)))])
         return chosen
 
     def _job(self, seed: int, striker: dict[str, Any], keeper: dict[str, Any]) -> DuelJob:
@@ -228,7 +210,7 @@ class SelfPlayRun:
         learner = self.learners[role]
         rows = []
         for duel, (opponent, result) in enumerate(zip(opponents, results, strict=True)):
-            learner.apply_recorded(result["updates"][role])
+            learner.update(result["updates"][role])
             striker, keeper = (
                 (f"{role} (learning)", opponent.id) if role == "striker" else (opponent.id, f"{role} (learning)")
             )
@@ -278,59 +260,6 @@ class SelfPlayRun:
         return rows
 
 
-class _Logs:
-    """The three CSVs (cut back to the checkpoint's row counts on resume) and TensorBoard."""
-
-    def __init__(self, run_dir: Path, rows: dict[str, int], step: int) -> None:
-        from torch.utils.tensorboard import SummaryWriter
-
-        self.handles, self.writers = {}, {}
-        for name, fields in (
-            ("episodes", EPISODE_FIELDS),
-            ("evaluations", EVALUATION_FIELDS),
-            ("ratings", RATING_FIELDS),
-        ):
-            path = run_dir / f"{name}.csv"
-            kept = read_rows(path, rows[name])
-            handle = path.open("w", newline="")
-            writer = csv.DictWriter(handle, fieldnames=fields)
-            writer.writeheader()
-            writer.writerows(kept)
-            handle.flush()
-            self.handles[name], self.writers[name] = handle, writer
-        # purge_step: events a killed run wrote after its checkpoint are dropped when they are written again.
-        self.board = SummaryWriter(str(run_dir / "tensorboard"), purge_step=step)
-
-    def flush(self) -> None:
-        for handle in self.handles.values():
-            handle.flush()
-        self.board.flush()
-
-    def close(self) -> None:
-        for handle in self.handles.values():
-            handle.close()
-        self.board.close()
-
-
-def claim_run_dir(config: SelfPlayConfig, out: str | Path) -> Path:
-    """``out`` for this config: refused if it holds a run of another config (``phases`` may grow)."""
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / "config.yaml"
-    mine = config.model_dump(mode="json")
-    if path.exists():
-        try:
-            theirs = yaml.safe_load(path.read_text())
-        except yaml.YAMLError:
-            theirs = None
-        if not isinstance(theirs, dict) or {**theirs, "phases": 0} != {**mine, "phases": 0}:
-            raise RunDirError(
-                f"{out} holds a self-play run with another config: pick a new --out directory or delete it"
-            )
-    write_atomically(path, yaml.safe_dump(mine, sort_keys=False).encode())
-    return out
-
-
 @one_run_at_a_time
 def run_selfplay(
     config: SelfPlayConfig, out: str | Path, backend: LocalBackend | RayBackend, progress: bool = True
@@ -344,7 +273,7 @@ def run_selfplay(
     run.start_or_resume()
     s = run.state
     batches = config.duels_per_phase // config.batch_duels
-    logs = _Logs(run_dir, s.rows, s.duels_done)
+    logs = Logs(run_dir, s.rows, s.duels_done)
     total = config.phases * config.duels_per_phase
     bar = tqdm(
         total=total,
@@ -400,7 +329,7 @@ def _learner_won(row: dict[str, Any]) -> bool:
     return goal if row["learning"] == "striker" else not goal
 
 
-def _finish_phase(run: SelfPlayRun, role: str, logs: _Logs) -> None:
+def _finish_phase(run: SelfPlayRun, role: str, logs: Logs) -> None:
     """The learner joins the league, plays its evaluation duels; the ratings move."""
     s = run.state
     member = run._add_member(role, s.phase)
