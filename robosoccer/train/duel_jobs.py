@@ -27,7 +27,11 @@ from robosoccer.match import play_duel
 from robosoccer.rules.referee import GOAL
 from robosoccer.sim.scene import KEEPER, STRIKER
 
-LEARNERS = {"striker_q": QStriker, "keeper_q": QKeeper, "keeper_dqn": DQNKeeper}
+LEARNERS: dict[str, type[QStriker] | type[QKeeper] | type[DQNKeeper]] = {
+    "striker_q": QStriker,
+    "keeper_q": QKeeper,
+    "keeper_dqn": DQNKeeper,
+}
 SUFFIX = {"striker_q": ".npz", "keeper_q": ".npz", "keeper_dqn": ".safetensors"}
 AGENT = {"striker": STRIKER, "keeper": KEEPER}
 
@@ -63,7 +67,7 @@ def _load_learner(spec: dict[str, Any]):
         weights = Path(folder) / f"{kind}{SUFFIX[kind]}"
         weights.write_bytes(spec["weights"])
         card_path(weights).write_bytes(spec["card"])
-        policy = LEARNERS[kind].load(weights)
+        policy: Any = LEARNERS[kind].load(weights)  # the spec's fields below apply to some kinds only
     if spec.get("learning"):
         policy.learning = True
         policy.recorded = []

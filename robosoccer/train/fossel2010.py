@@ -23,7 +23,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -172,15 +172,17 @@ def _evaluate(payload: dict[str, Any]) -> None:
     from robosoccer.train.keeper import policy_path
 
     agent = payload["agent"]
+    keeper: RulesKeeper | QKeeper | DQNKeeper
     if agent == "keeper_rules":
-        keeper = RulesKeeper(validate(KeeperRulesConfig, payload["rules"]))
+        keeper = RulesKeeper(cast(KeeperRulesConfig, validate(KeeperRulesConfig, payload["rules"])))
     else:
         loader = QKeeper if agent == "keeper_q" else DQNKeeper
         keeper = loader.load(policy_path(Path(payload["training_dir"]), agent))
-    env = PenaltyEnv(validate(PenaltyEnvConfig, payload["env"]), max_cycles=payload["max_cycles"])
+    env_config = cast(PenaltyEnvConfig, validate(PenaltyEnvConfig, payload["env"]))
+    env = PenaltyEnv(env_config, max_cycles=payload["max_cycles"])
     rows = []
     try:
-        shots = shot_list(payload["shot_seed"], payload["count"], env.config.shots, first=payload["first"])
+        shots = shot_list(payload["shot_seed"], payload["count"], env_config.shots, first=payload["first"])
         for offset, shot in enumerate(shots):
             result = play_shot(env, keeper, shot, payload["first"] + offset, payload["env_seed"])
             rows.append(result.row())

@@ -50,6 +50,7 @@ def _play(scene: KickScene, controller: str, learned: LearnedKick | None, trial_
         player.start(build_kick("left", 1.0), pose)
         step, done = (lambda: player.step(1.0 / BALANCE_HZ)), (lambda: player.done)
     else:
+        assert learned is not None  # compare_kicks loads it for the learned trials
         learned.start(pose, seed=trial_seed)
         step, done = (lambda: learned.step(robot)), (lambda: learned.done)
     fell = False

@@ -21,12 +21,12 @@ def pyplot():
 
 def moving_average(values: Sequence[float], window: int) -> np.ndarray:
     """The mean of the last ``window`` values at each point (fewer at the start)."""
-    values = np.asarray(values, dtype=np.float64)
+    array = np.asarray(values, dtype=np.float64)
     if window < 1:
         raise ValueError(f"window must be at least 1, got {window}")
-    sums = np.cumsum(np.insert(values, 0, 0.0))
-    counts = np.minimum(np.arange(1, len(values) + 1), window)
-    return (sums[1:] - sums[np.maximum(0, np.arange(1, len(values) + 1) - window)]) / counts
+    sums = np.cumsum(np.insert(array, 0, 0.0))
+    counts = np.minimum(np.arange(1, len(array) + 1), window)
+    return (sums[1:] - sums[np.maximum(0, np.arange(1, len(array) + 1) - window)]) / counts
 
 
 def save_figure(fig, path: Path) -> Path:

@@ -25,7 +25,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -111,7 +111,7 @@ def run_job(job: Job) -> str:
     import torch
 
     torch.set_num_threads(1)  # one core per worker
-    config = validate(Rspso2020Config, job.payload["config"], job.name)
+    config = cast(Rspso2020Config, validate(Rspso2020Config, job.payload["config"], job.name))
     if job.kind == "duels":
         result: Any = play_duels(
             config, job.payload["opponent"], job.payload["distance_index"], job.payload["first"], job.payload["count"]
