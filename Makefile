@@ -5,6 +5,8 @@ STAMP := $(VENV)/.installed
 
 .PHONY: play test bench lint clean browser
 
+# make test runs make lint first: ruff's checks, its formatting and mypy gate the suite, in CI too.
+
 $(STAMP): pyproject.toml constraints.txt
 	python3 -m venv $(VENV)
 	$(PY) -m pip install --quiet -c constraints.txt -e ".[dev]"
@@ -13,7 +15,7 @@ $(STAMP): pyproject.toml constraints.txt
 play: $(STAMP)
 	$(VENV)/bin/robosoccer play
 
-test: $(STAMP) browser
+test: lint browser
 	$(PY) -m pytest -n 2 --dist loadgroup -q
 
 # The HTML replay page is tested in headless Chromium: Debian's package, installed once when missing.

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
-from typing import NoReturn, TypeAlias, TypeVar, cast
+from typing import NoReturn, TypeAlias, TypeVar
 
 from robosoccer.config import StrictModel, load_yaml, validate
 
@@ -67,10 +67,10 @@ def with_flags(config: Model, args: argparse.Namespace, names: tuple[str, ...]) 
 
 
 def load(path: str | None, model: type[Model], overrides: list[str]) -> Model:
-    """``load_yaml`` typed by its model: --config (or the shipped config of that name) with --set."""
-    return cast(Model, load_yaml(config_file(path), model, overrides))
+    """--config (or the shipped config of that name) with --set, as ``model``."""
+    return load_yaml(config_file(path), model, overrides)
 
 
 def check(model: type[Model], data: object) -> Model:
-    """``validate`` typed by its model, for data the command line put together."""
-    return cast(Model, validate(model, data, "command line"))
+    """Data the command line put together, as ``model``."""
+    return validate(model, data, "command line")
