@@ -196,7 +196,7 @@ class Nao(NaoSensors):
             raise ValueError(f"{URDF_PATH}: the feet have no box collision shapes")
         return boxes
 
-    def _set_torso_pose(self, position: np.ndarray, orientation: tuple[float, ...]) -> None:
+    def set_torso_pose(self, position: np.ndarray, orientation: tuple[float, ...]) -> None:
         """Place the torso frame (not its centre of mass) at position/orientation."""
         com_pos, com_orn = self.client.multiplyTransforms(
             position.tolist(), orientation, self._torso_com_offset.tolist(), self._torso_com_offset_orn
@@ -238,11 +238,11 @@ class Nao(NaoSensors):
         )
         key = q.tobytes()
         if key not in self._height_cache:
-            self._set_torso_pose(np.zeros(3), (0.0, 0.0, 0.0, 1.0))
+            self.set_torso_pose(np.zeros(3), (0.0, 0.0, 0.0, 1.0))
             self._height_cache[key] = -self._lowest_sole_z()
         torso_z = float(position_xyz[2]) + self._height_cache[key] + RESET_SOLE_CLEARANCE_M
         orientation = self.client.getQuaternionFromEuler([0.0, 0.0, float(yaw_rad)])
-        self._set_torso_pose(np.array([float(position_xyz[0]), float(position_xyz[1]), torso_z]), orientation)
+        self.set_torso_pose(np.array([float(position_xyz[0]), float(position_xyz[1]), torso_z]), orientation)
         self.client.resetBaseVelocity(self.body_id, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
         self.set_targets(q)
         self._prev_velocity = None

@@ -195,7 +195,7 @@ def lay_down(bench: SkillBench, posture_name: str, rng: np.random.Generator, pos
     bench.reset(rng, pose=LIE_POSE_ARRAY, pose_noise_rad=pose_noise_rad)
     rpy = np.array(_LIE_RPY[posture_name]) + rng.uniform(-LAY_DOWN_NOISE_RAD, LAY_DOWN_NOISE_RAD, 3)
     robot = bench.robot
-    robot._set_torso_pose(np.array([0.0, 0.0, 0.12]), tuple(bench.client.getQuaternionFromEuler(rpy.tolist())))
+    robot.set_torso_pose(np.array([0.0, 0.0, 0.12]), tuple(bench.client.getQuaternionFromEuler(rpy.tolist())))
     bench.client.resetBaseVelocity(robot.body_id, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
     bench.hold(LAY_DOWN_SETTLE_S)
     if posture(robot) != posture_name:
