@@ -23,7 +23,16 @@ import numpy as np
 
 from robosoccer import exact
 from robosoccer.learning.rspso import RSPSO, RSPSOSettings
-from robosoccer.rules.aiming import KeeperReach, Target, best_target, direction_to, exit_y, sec_squared_objective
+from robosoccer.rules.aiming import (
+    KeeperReach,
+    Target,
+    TargetPoints,
+    best_among,
+    direction_to,
+    exit_y,
+    sec_squared_objective,
+    target_points,
+)
 from robosoccer.rules.kick_model import KickModel
 from robosoccer.rules.set_piece import aim_target_y, approach_torso_x
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
@@ -73,8 +82,8 @@ class RSPSOStriker:
         self.use_keeper = use_keeper
         self.rng = np.random.default_rng(0)
         self.decision: dict[str, Any] | None = None
-        # faceable masks by (ball, candidate points): one search asks for the same ones hundreds of times
-        self._faceable: dict[tuple[bytes, bytes], np.ndarray] = {}
+        # T's candidate points by (ball, keeper): one search asks for the same ones hundreds of times
+        self._points: dict[tuple[bytes, float | None], TargetPoints] = {}
 
     def reset(self, rng: np.random.Generator) -> None:
         self.rng = rng
@@ -82,16 +91,16 @@ class RSPSOStriker:
 
     def target(self, ball_xy: np.ndarray, keeper_y: float | None, power: float) -> Target:
         """T for a shot at ``power``, among the goal-line points the striker can face from the ball."""
+        key = (np.asarray(ball_xy, dtype=np.float64).tobytes(), keeper_y)
+        points = self._points.get(key)
+        if points is None:  # the candidates and the keeper's times hold for every power of one search
 
-        def faceable(ys: np.ndarray) -> np.ndarray:
-            key = (np.asarray(ball_xy, dtype=np.float64).tobytes(), np.asarray(ys, dtype=np.float64).tobytes())
-            if key not in self._faceable:
-                self._faceable[key] = approach_torso_x(ball_xy, ys) >= GOAL_LINE_X_M + STRIKER_CLEARANCE_M
-            return self._faceable[key]
+            def faceable(ys: np.ndarray) -> np.ndarray:
+                return approach_torso_x(ball_xy, ys) >= GOAL_LINE_X_M + STRIKER_CLEARANCE_M
 
-        return best_target(
-            ball_xy, keeper_y, self.model.speed(power), self.model.spread_deg, self.reach, allowed=faceable
-        )
+            points = target_points(ball_xy, keeper_y, self.model.spread_deg, self.reach, allowed=faceable)
+            self._points[key] = points
+        return best_among(points, self.model.speed(power))
 
     def fitness(self, setup: np.ndarray, ball_xy: np.ndarray, keeper_y: float | None) -> float:
         aim, power = float(setup[0]), float(setup[1])
@@ -114,7 +123,7 @@ class RSPSOStriker:
     def search(self, ball_xy: np.ndarray, keeper_y: float | None):
         """RSPSO over (aim, power) for a ball and a keeper in the duel's field frame."""
         optimiser = RSPSO(self.settings)
-        self._faceable.clear()
+        self._points.clear()
         return optimiser.minimise(
             lambda z: self.fitness(z, ball_xy, keeper_y),
             np.array([-1.0, self.min_power]),

@@ -81,24 +81,63 @@ def best_target(
     when it allows none, all count."""
     if not ball_speed_mps > 0:
         raise ValueError(f"ball_speed_mps must be > 0, got {ball_speed_mps}")
+    points = target_points(ball_xy, keeper_y_m, spread_deg, reach, candidates, goal_line_x_m, spread_sigmas, allowed)
+    return best_among(points, ball_speed_mps)
+
+
+@dataclass(frozen=True)
+class TargetPoints:
+    """What ``best_target`` weighs for one ball and keeper, none of it depending on the ball's speed: the
+    candidate points (their y on the goal line), the ball's distance to each and the keeper's time to
+    each; or, when there is no choice to make, the ``fixed`` Target. A search that tries many speeds
+    for one ball and keeper computes these once (``rspso_striker``)."""
+
+    margin_m: float
+    ys: np.ndarray
+    distances_m: np.ndarray
+    keeper_times_s: np.ndarray
+    fixed: Target | None = None
+
+
+def target_points(
+    ball_xy,
+    keeper_y_m: float | None,
+    spread_deg: float,
+    reach: KeeperReach | None = None,
+    candidates: int = 151,
+    goal_line_x_m: float = GOAL_LINE_X_M,
+    spread_sigmas: float = 1.5,
+    allowed: Callable[[np.ndarray], np.ndarray] | None = None,
+) -> TargetPoints:
+    """The speed-free part of ``best_target`` (its arguments, less the ball's speed)."""
     reach = reach or KeeperReach()
     ball = np.asarray(ball_xy, dtype=np.float64)
     distance = float(np.hypot(ball[0] - goal_line_x_m, ball[1]))
     margin = aim_margin(distance, spread_deg, spread_sigmas)
     half_open = max(0.0, GOAL_INNER_WIDTH_M / 2 - margin)
     if keeper_y_m is None or half_open == 0.0:
-        return Target(0.0, math.inf if keeper_y_m is None else 0.0, margin)
+        fixed = Target(0.0, math.inf if keeper_y_m is None else 0.0, margin)
+        return TargetPoints(margin, np.zeros(0), np.zeros(0), np.zeros(0), fixed)
     ys = np.linspace(-half_open, half_open, candidates)
     ys = ys[np.abs(exit_y(ball, ys, goal_line_x_m)) <= half_open + 1e-12]  # in by the time it is wholly in
     if ys.size == 0:  # a ball almost on the line far to the side: no straight shot gets wholly in
         ys = np.array([0.0])
     if allowed is not None and np.any(mask := np.asarray(allowed(ys), dtype=bool)):
         ys = ys[mask]
-    ball_times = arrival_time_s(np.hypot(goal_line_x_m - ball[0], ys - ball[1]), ball_speed_mps)
+    distances = np.hypot(goal_line_x_m - ball[0], ys - ball[1])
     keeper_times = np.array([reach.time_to(y - keeper_y_m) for y in ys])
-    slack = keeper_times - ball_times
+    return TargetPoints(margin, ys, distances, keeper_times)
+
+
+def best_among(points: TargetPoints, ball_speed_mps: float) -> Target:
+    """T among ``points`` for a ball rolling off at ``ball_speed_mps``."""
+    if not ball_speed_mps > 0:
+        raise ValueError(f"ball_speed_mps must be > 0, got {ball_speed_mps}")
+    if points.fixed is not None:
+        return points.fixed
+    slack = points.keeper_times_s - arrival_time_s(points.distances_m, ball_speed_mps)
     best = int(np.argmax(slack))
-    return Target(float(ys[best]), float(slack[best]), margin)
+    return Target(float(points.ys[best]), float(slack[best]), points.margin_m)
 
 
 def exit_y(ball_xy, line_y, goal_line_x_m: float = GOAL_LINE_X_M):
