@@ -235,17 +235,15 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         """The physics steps of one control step, the referee watching each; the outcome if one was decided,
         and the ball's position and velocity as last read (the world as it is now)."""
         scene, referee, ball = self.scene, self.referee, self.scene.ball
+        step, check, sqrt, dt_s = scene.step_reading_ball, referee.check, math.sqrt, scene.world.dt_s
+        touched = ball.touched_by
         for _ in range(self.substeps):
-            scene.step()
-            position, velocity = ball.position_tuple(), ball.velocity_tuple()
+            position, (velocity, spin) = step()
             vx, vy, vz = velocity
-            outcome = referee.check(
-                scene.time_s, position, math.sqrt(vx * vx + vy * vy + vz * vz), ball.touched_by(KEEPER)
-            )
+            outcome = check(scene.physics_steps * dt_s, position, sqrt(vx * vx + vy * vy + vz * vz), touched(KEEPER))
             if outcome is not None:
                 break
         if outcome is None and referee.wants_early_check:
-            spin = scene.client.getBaseVelocity(ball.body_id)[1]
             outcome = referee.check_early(
                 scene.time_s, position, velocity, spin, ball.touched_by(KEEPER), scene.robot_points_xy
             )
@@ -262,8 +260,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
     def _time_left(self) -> float:
         return max(0.0, 1.0 - self.cycles / self.max_cycles)
 
-    def _imu(self, agent: str, sensed: penalty_obs.Sensed) -> np.ndarray:
-        return self.scene.robots[agent].imu_acceleration(self.control_dt_s, sensed.torso[agent])
+    def _imu(self, agent: str, sensed: penalty_obs.Sensed) -> tuple[float, float, float]:
+        return self.scene.robots[agent].imu_values(self.control_dt_s, sensed.torso[agent])
 
     def _observe(self, agent: str, sensed: penalty_obs.Sensed, ball: BallEstimate) -> np.ndarray:
         observation = penalty_obs.observe(

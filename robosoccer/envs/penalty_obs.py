@@ -5,6 +5,7 @@ state, and the keeper's perceived ball written over the true one."""
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,7 +62,12 @@ def sense(scene: PenaltyScene, ball: BallReading | None = None) -> Sensed:
 
 
 def observe(
-    scene: PenaltyScene, sensed: Sensed, agent: str, opponent: str, accelerometer: np.ndarray, time_left: float
+    scene: PenaltyScene,
+    sensed: Sensed,
+    agent: str,
+    opponent: str,
+    accelerometer: Sequence[float],
+    time_left: float,
 ) -> np.ndarray:
     """The observation of ``agent`` as a float32 vector laid out as OBSERVATION_FIELDS."""
     robot: Nao = scene.robots[agent]
@@ -87,7 +93,7 @@ def observe(
         r00 * w0 + r10 * w1 + r20 * w2,
         r01 * w0 + r11 * w1 + r21 * w2,
         r02 * w0 + r12 * w1 + r22 * w2,
-        *np.asarray(accelerometer).tolist(),
+        *accelerometer,
         float(left),
         float(right),
         *_heading_xy(bx - tx, by - ty, c, s),

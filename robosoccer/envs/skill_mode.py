@@ -52,6 +52,17 @@ KICK_CONTROLLERS = ("scripted", "learned")
 STRIKER_SETUP_FIELDS = ("aim", "height", "power")
 
 
+_MASKS: dict[str, np.ndarray] = {}  # action_mask by posture, made once each
+
+
+def _mask(current_posture: str) -> np.ndarray:
+    """``action_mask(current_posture)``, made once per posture (not to be written into)."""
+    mask = _MASKS.get(current_posture)
+    if mask is None:
+        mask = _MASKS[current_posture] = action_mask(current_posture)
+    return mask
+
+
 def _hold(targets: np.ndarray, seconds: float) -> Motion:
     held = np.clip(targets, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD)
     joints = dict(zip(ACTUATED_JOINTS, (float(v) for v in held), strict=True))
@@ -87,7 +98,7 @@ class KeeperSkills:
         if self.deciding:
             name = KEEPER_ACTIONS[action_index]
             current = posture(self.robot)
-            self.illegal = not bool(action_mask(current)[action_index])
+            self.illegal = not bool(_mask(current)[action_index])
             if self.illegal:
                 name = "stand_still"
             self.last_action = name
@@ -109,7 +120,7 @@ class KeeperSkills:
         current = posture(self.robot, state)  # read once: mask and posture come from the same reading
         return {
             "deciding": self.deciding,
-            "action_mask": action_mask(current),
+            "action_mask": _mask(current).copy(),  # a copy: whoever gets an info may write into it
             "skill": self.last_action,
             "illegal_action": self.illegal,
             "posture": current,

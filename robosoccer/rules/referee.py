@@ -59,6 +59,11 @@ class Referee:
         self.goal = goal
         self.settings = settings = settings or RefereeConfig()
         self.early_rule = early_rule(settings, deceleration_mps2)
+        # the lines and speeds _decide compares with, computed once (the same floats as written out there)
+        self._over_line_x = goal.line_x_m - BALL_RADIUS_M
+        self._out_y = FIELD_WIDTH_M / 2 + BALL_RADIUS_M
+        self._out_x = FIELD_LENGTH_M / 2 + BALL_RADIUS_M
+        self._moving_mps, self._stop_mps = settings.moving_speed_mps, settings.stop_speed_mps
         self.reset()
 
     def reset(self) -> None:
@@ -110,19 +115,18 @@ class Referee:
         self, time_s: float, ball_xyz: Sequence[float], ball_speed_mps: float, keeper_touched: bool
     ) -> str | None:
         x, y, z = float(ball_xyz[0]), float(ball_xyz[1]), float(ball_xyz[2])
-        missed = SAVE if keeper_touched else WIDE
-        if x < self.goal.line_x_m - BALL_RADIUS_M:  # the whole ball is over the goal line
+        if x < self._over_line_x:  # the whole ball is over the goal line
             if abs(y) < self.goal.half_width_m and z < self.goal.height_m:
                 return GOAL
-            return missed
+            return SAVE if keeper_touched else WIDE
         # Over a touch line or back over the far goal line: out of play.
-        if abs(y) > FIELD_WIDTH_M / 2 + BALL_RADIUS_M or x > FIELD_LENGTH_M / 2 + BALL_RADIUS_M:
-            return missed
-        if ball_speed_mps > self.settings.moving_speed_mps:
+        if abs(y) > self._out_y or x > self._out_x:
+            return SAVE if keeper_touched else WIDE
+        if ball_speed_mps > self._moving_mps:
             self.ball_played = True
         if not self.ball_played:
             return None
-        if ball_speed_mps < self.settings.stop_speed_mps:
+        if ball_speed_mps < self._stop_mps:
             if self._resting_since_s is None:
                 self._resting_since_s = time_s
             elif time_s - self._resting_since_s >= self.settings.stop_time_s:

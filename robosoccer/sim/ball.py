@@ -81,7 +81,10 @@ class Ball:
         A contact starts a new touch unless the same body was the last to touch the ball and was in
         contact less than TOUCH_GAP_S ago. One contact query per step covers every body.
         """
-        touching = {contact[2] for contact in self.client.getContactPoints(bodyA=self.body_id)}
+        contacts = self.client.getContactPoints(self.body_id)  # bodyA, positionally
+        if not contacts:
+            return
+        touching = {contact[2] for contact in contacts}
         for who, body_id in bodies.items():
             if body_id not in touching:
                 continue

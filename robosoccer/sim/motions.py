@@ -220,6 +220,7 @@ class MotionPlayer:
     _origin: np.ndarray = field(default_factory=lambda: STAND_POSE_ARRAY.copy())
     _last: np.ndarray = field(default_factory=lambda: STAND_POSE_ARRAY.copy())
     _interrupted: bool = False
+    _done: bool | None = None  # ``done`` as last worked out; None: since changed (start, step, interrupt)
 
     def start(self, motion: Motion, current_targets: np.ndarray) -> None:
         self.motion = motion
@@ -229,6 +230,7 @@ class MotionPlayer:
         self._times, self._poses = motion.resolved(self._origin)
         self._time_list = self._times.tolist()
         self._interrupted = False
+        self._done = None
 
     @property
     def done(self) -> bool:
@@ -237,13 +239,16 @@ class MotionPlayer:
             return True
         if self.elapsed_s < self.motion.duration_s - 1e-9:
             return False
-        # np.allclose(self._last, self._poses[-1]) written out (targets are finite): its wrapper costs
-        # ten times the comparison, and ``done`` is asked several times per control step.
-        last_pose = self._poses[-1]
-        return bool((np.abs(self._last - last_pose) <= 1e-8 + 1e-5 * np.abs(last_pose)).all())
+        if self._done is None:  # asked several times per control step: worked out once after each change
+            # np.allclose(self._last, self._poses[-1]) written out (targets are finite): its wrapper costs
+            # ten times the comparison.
+            last_pose = self._poses[-1]
+            self._done = bool((np.abs(self._last - last_pose) <= 1e-8 + 1e-5 * np.abs(last_pose)).all())
+        return self._done
 
     def interrupt(self) -> None:
         self._interrupted = True
+        self._done = None
 
     def targets_at(self, time_s: float) -> np.ndarray:
         """The curve's targets at ``time_s`` (before rate limiting)."""
@@ -268,6 +273,7 @@ class MotionPlayer:
             raise RuntimeError("MotionPlayer.step before start()")
         if self._interrupted:
             return self._last.copy()
+        self._done = None
         self.elapsed_s += dt_s
         wanted = self.targets_at(self.elapsed_s)
         limit = MAX_SPEED_RADPS * dt_s

@@ -120,6 +120,8 @@ class Nao(NaoSensors):
         self._motor_forces = [s.effort_nm for s in specs]
         self._motor_kp = [POSITION_GAIN] * len(specs)
         self._motor_kd = [VELOCITY_GAIN] * len(specs)
+        # setJointMotorControlArray's defaults are target velocity 0 and velocity gain 1, ours: left unsent
+        self._motor_options = {} if VELOCITY_GAIN == 1.0 else {"velocityGains": self._motor_kd}
         left_foot, right_foot = (self._link_index[name] for name in FOOT_LINKS)
         self._foot_indices = (left_foot, right_foot)
 
@@ -261,10 +263,9 @@ class Nao(NaoSensors):
             self._motor_indices,
             p.POSITION_CONTROL,
             targetPositions=targets,
-            targetVelocities=[0.0] * len(targets),
             forces=self._motor_forces,
             positionGains=self._motor_kp,
-            velocityGains=self._motor_kd,
+            **self._motor_options,
         )
 
     def _keep_own_links_apart(self) -> None:

@@ -155,6 +155,10 @@ class NaoSensors:
         caller's control period). The first call after a reset has no previous velocity and takes a = 0.
         ``state``: a ``torso_state()`` of this instant, when the caller has one (else it is read).
         """
+        return np.array(self.imu_values(dt, state))
+
+    def imu_values(self, dt: float, state: TorsoState | None = None) -> tuple[float, float, float]:
+        """``imu_acceleration`` as a tuple of floats (the env's observations list it again)."""
         if not dt > 0.0:
             raise ValueError(f"dt must be > 0 s, got {dt}")
         state = state or self.torso_state()
@@ -169,9 +173,7 @@ class NaoSensors:
         self._prev_velocity = velocity
         r00, r01, r02, r10, r11, r12, r20, r21, r22 = state.rotation
         # rotation.T @ (a - g) on floats (world axes into torso axes)
-        return np.array(
-            [r00 * a0 + r10 * a1 + r20 * a2, r01 * a0 + r11 * a1 + r21 * a2, r02 * a0 + r12 * a1 + r22 * a2]
-        )
+        return r00 * a0 + r10 * a1 + r20 * a2, r01 * a0 + r11 * a1 + r21 * a2, r02 * a0 + r12 * a1 + r22 * a2
 
     def _ground_contacts(self) -> tuple[Any, ...]:
         return self.client.getContactPoints(bodyA=self.body_id, bodyB=self.ground_id)

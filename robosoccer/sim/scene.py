@@ -18,6 +18,7 @@ from robosoccer.sim.materials import DEFAULT_MATERIALS, Materials
 from robosoccer.sim.nao import Nao
 from robosoccer.sim.world import OwnsPhysicsWorld, World
 
+Vector = tuple[float, float, float]
 STRIKER = "striker_0"
 KEEPER = "keeper_0"
 
@@ -64,6 +65,9 @@ class PenaltyScene(OwnsPhysicsWorld):
             ),
         }
         self.robot_ids = {name: robot.body_id for name, robot in self.robots.items()}
+        # the client's functions of the substep loop, looked up once (``step_reading_ball``)
+        self._ball_pose = client.getBasePositionAndOrientation
+        self._ball_velocity = client.getBaseVelocity
         self._snapshot = client.saveState()
         self.physics_steps = 0
 
@@ -96,6 +100,17 @@ class PenaltyScene(OwnsPhysicsWorld):
         self.world.step()
         self.physics_steps += 1
         self.ball.update_touches(self.time_s, self.robot_ids)
+
+    def step_reading_ball(self) -> tuple[Vector, tuple[Vector, Vector]]:
+        """``step()``, then the ball's centre (m) and its linear and angular velocity (m/s, rad/s) as
+        read right after it: the env's substep loop, which the referee watches, with the client's
+        functions bound once."""
+        self.world.step()
+        self.physics_steps += 1
+        ball = self.ball
+        ball.update_touches(self.physics_steps * self.world.dt_s, self.robot_ids)
+        body = ball.body_id
+        return self._ball_pose(body)[0], self._ball_velocity(body)
 
     def close(self) -> None:
         self.world.close()

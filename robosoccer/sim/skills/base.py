@@ -41,8 +41,7 @@ def posture(robot: Nao, state: TorsoState | None = None) -> str:
     if robot.torso_tilt_rad(state) < STANDING_TILT_RAD:
         return STANDING
     matrix = state.rotation if state else robot.client.getMatrixFromQuaternion(robot.torso_quaternion())
-    rotation = np.asarray(matrix).reshape(3, 3)
-    forward_up, left_up = rotation[2, 0], rotation[2, 1]  # world-z components of the torso's x and y
+    forward_up, left_up = matrix[6], matrix[7]  # row 2 (world z), columns 0 and 1: the torso's x and y
     if abs(left_up) >= abs(forward_up):
         return LYING_LEFT if left_up < 0 else LYING_RIGHT
     return LYING_BACK if forward_up > 0 else LYING_FRONT
