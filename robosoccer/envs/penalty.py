@@ -186,9 +186,11 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             targets[STRIKER] = STAND_POSE_ARRAY  # the striker stands aside; its action was only checked
         for agent, target in targets.items():
             self.scene.robots[agent].set_targets(target)
-        outcome, ball_now = self._simulate_control_step()
+        outcome, ball_now, spin = self._simulate_control_step()
         self.cycles += 1
         sensed = penalty_obs.sense(self.scene, ball_now)  # the world read once; all below use it
+        if outcome is None and self.referee.wants_early_check:  # the same instant: no physics step since
+            outcome = self._early_call(sensed, spin)
         self.abort_reason = self._physics_fault(sensed)
         if self.abort_reason is not None:
             outcome = ABORTED
@@ -231,9 +233,9 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             return f"the ball moved faster than {FAULT_SPEED_MPS:g} m/s"
         return None
 
-    def _simulate_control_step(self) -> tuple[str | None, penalty_obs.BallReading]:
+    def _simulate_control_step(self) -> tuple[str | None, penalty_obs.BallReading, tuple[float, float, float]]:
         """The physics steps of one control step, the referee watching each; the outcome if one was decided,
-        and the ball's position and velocity as last read (the world as it is now)."""
+        and the ball's position, velocity and spin as last read (the world as it is now)."""
         scene, referee, ball = self.scene, self.referee, self.scene.ball
         step, check, sqrt, dt_s = scene.step_reading_ball, referee.check, math.sqrt, scene.world.dt_s
         touched = ball.touched_by
@@ -243,11 +245,29 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
             outcome = check(scene.physics_steps * dt_s, position, sqrt(vx * vx + vy * vy + vz * vz), touched(KEEPER))
             if outcome is not None:
                 break
-        if outcome is None and referee.wants_early_check:
-            outcome = referee.check_early(
-                scene.time_s, position, velocity, spin, ball.touched_by(KEEPER), scene.robot_points_xy
+        return outcome, (position, velocity), spin
+
+    def _early_call(self, sensed: penalty_obs.Sensed, spin: tuple[float, float, float]) -> str | None:
+        """The referee's early call on the world as sensed. The robots' torsos (their base links, whose
+        positions sensing has read) are tried first: one of them in the ball's way settles it without
+        reading every link."""
+        scene = self.scene
+        bases = np.array([sensed.torso[name].com_position[:2] for name in scene.robots])
+
+        def robot_points() -> np.ndarray:
+            return np.array(
+                [xy for name, robot in scene.robots.items() for xy in robot.link_positions_xy(sensed.torso[name])]
             )
-        return outcome, (position, velocity)
+
+        return self.referee.check_early(
+            scene.time_s,
+            sensed.ball_position,
+            sensed.ball_velocity,
+            spin,
+            scene.ball.touched_by(KEEPER),
+            robot_points,
+            bases,
+        )
 
     def _rewards(self, outcome: str | None) -> dict[str, float]:
         if outcome is None or outcome == ABORTED:  # an aborted duel scores for nobody

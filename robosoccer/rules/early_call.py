@@ -136,10 +136,19 @@ def robots_clear(position, speed_mps: float, end: PathEnd, robot_points: np.ndar
 
 
 def early_outcome(
-    position, velocity, spin, keeper_touched: bool, goal: GoalFrame, rule: EarlyCallRule, robot_points
+    position,
+    velocity,
+    spin,
+    keeper_touched: bool,
+    goal: GoalFrame,
+    rule: EarlyCallRule,
+    robot_points,
+    robot_bases: np.ndarray | None = None,
 ) -> str | None:
     """The settled outcome, or None while it could still change. ``robot_points`` is called only when
-    the ball's path alone allows a call (it reads the robots from the world)."""
+    the ball's path alone allows a call (it reads the robots from the world). ``robot_bases``: some of
+    the points it gives, at hand already; one of them in reach of the path settles that the robots are
+    not clear (every point must be) without calling it."""
     if not is_rolling(position, velocity, spin, rule):
         return None
     end = path_end(position, velocity, goal, rule)
@@ -148,6 +157,8 @@ def early_outcome(
     if not end.leaves and end.xy[0] < goal.line_x_m + rule.line_margin_m:
         return None  # stops at the line: too close to call
     speed = math.sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1])
+    if robot_bases is not None and not robots_clear(position, speed, end, robot_bases, rule):
+        return None
     if not robots_clear(position, speed, end, robot_points(), rule):
         return None
     if keeper_touched:

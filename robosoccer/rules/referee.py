@@ -82,14 +82,15 @@ class Referee:
         return self.settings.decide_early or (self.settings.watch_early and self.early_call is None)
 
     def check_early(
-        self, time_s: float, ball_xyz, ball_velocity, ball_spin, keeper_touched: bool, robot_points
+        self, time_s: float, ball_xyz, ball_velocity, ball_spin, keeper_touched: bool, robot_points, robot_bases=None
     ) -> str | None:
         """The early call, if the ball's path settles the duel now (``robot_points()`` gives the (N, 2)
-        link positions of both robots, read only when needed); with decide_early it ends the duel."""
+        link positions of both robots, read only when needed; ``robot_bases``, some of those points
+        already at hand, are tried first); with decide_early it ends the duel."""
         if not self.wants_early_check:
             return None
         call = early_outcome(
-            ball_xyz, ball_velocity, ball_spin, keeper_touched, self.goal, self.early_rule, robot_points
+            ball_xyz, ball_velocity, ball_spin, keeper_touched, self.goal, self.early_rule, robot_points, robot_bases
         )
         if call is None:
             return None

@@ -186,10 +186,11 @@ class NaoSensors:
         """Whether the left and the right foot are among ``touching``, (body id, link index) pairs."""
         return (self.body_id, self._foot_indices[0]) in touching, (self.body_id, self._foot_indices[1]) in touching
 
-    def link_positions_xy(self) -> list[tuple[float, float]]:
-        """Ground-plane positions (m) of the torso and every link's centre of mass, from one read."""
+    def link_positions_xy(self, state: TorsoState | None = None) -> list[tuple[float, float]]:
+        """Ground-plane positions (m) of the torso and every link's centre of mass, from one read (two
+        without ``state``, a ``torso_state()`` of this instant, whose base position it then uses)."""
         states = self.client.getLinkStates(self.body_id, self._link_ids, computeForwardKinematics=1)
-        base = self.client.getBasePositionAndOrientation(self.body_id)[0]
+        base = state.com_position if state else self.client.getBasePositionAndOrientation(self.body_id)[0]
         return [(base[0], base[1]), *[(s[0][0], s[0][1]) for s in states]]
 
     def centre_of_mass(self) -> np.ndarray:
