@@ -120,6 +120,12 @@ def _clear_of_posts(x, y, ux, uy, length, goal: GoalFrame, rule: EarlyCallRule) 
 
 def robots_clear(position, speed_mps: float, end: PathEnd, robot_points: np.ndarray, rule: EarlyCallRule) -> bool:
     """Whether every robot point (an (N, 2) array of link positions) stays out of reach of the path."""
+    return _clear_of(robot_points, path_reach(position, speed_mps, end, rule))
+
+
+def path_reach(position, speed_mps: float, end: PathEnd, rule: EarlyCallRule) -> tuple[np.ndarray, ...]:
+    """Points along the path (x, y, every ``PATH_SAMPLE_M``) and the squared clearance a robot must keep
+    from each: what ``robots_clear`` checks the robots' points against."""
     x, y = float(position[0]), float(position[1])
     count = max(1, math.ceil(end.length_m / PATH_SAMPLE_M))
     s = np.linspace(0.0, end.length_m, count + 1)
@@ -130,9 +136,14 @@ def robots_clear(position, speed_mps: float, end: PathEnd, robot_points: np.ndar
     a = rule.deceleration_mps2
     arrival_s = (speed_mps - np.sqrt(np.maximum(speed_mps * speed_mps - 2.0 * a * s, 0.0))) / a
     clearance = rule.robot_margin_m + np.minimum(rule.reach_cap_m, rule.reach_speed_mps * arrival_s)
-    dx = robot_points[:, 0:1] - px[np.newaxis, :]
-    dy = robot_points[:, 1:2] - py[np.newaxis, :]
-    return bool(np.all(dx * dx + dy * dy > clearance * clearance))
+    return px[np.newaxis, :], py[np.newaxis, :], clearance * clearance
+
+
+def _clear_of(robot_points: np.ndarray, reach: tuple[np.ndarray, ...]) -> bool:
+    px, py, clearance_squared = reach
+    dx = robot_points[:, 0:1] - px
+    dy = robot_points[:, 1:2] - py
+    return bool(np.all(dx * dx + dy * dy > clearance_squared))
 
 
 def early_outcome(
@@ -157,9 +168,10 @@ def early_outcome(
     if not end.leaves and end.xy[0] < goal.line_x_m + rule.line_margin_m:
         return None  # stops at the line: too close to call
     speed = math.sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1])
-    if robot_bases is not None and not robots_clear(position, speed, end, robot_bases, rule):
+    reach = path_reach(position, speed, end, rule)
+    if robot_bases is not None and not _clear_of(robot_bases, reach):
         return None
-    if not robots_clear(position, speed, end, robot_points(), rule):
+    if not _clear_of(robot_points(), reach):
         return None
     if keeper_touched:
         return SAVE
