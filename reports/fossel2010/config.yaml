@@ -76,6 +76,22 @@ env:
     moving_speed_mps: 0.1
     stop_speed_mps: 0.03
     stop_time_s: 0.5
+    decide_early: true
+    watch_early: false
+    early_line_margin_m: 0.1
+    early_post_margin_m: 0.05
+    early_robot_margin_m: 0.3
+    early_reach_speed_mps: 1.5
+    early_reach_cap_m: 1.0
+    early_slip_mps: 0.05
+  physics:
+    carpet_deceleration_mps2: 0.35
+    ball_carpet_friction: 0.6
+    ball_spinning_friction: 0.0008
+    ball_carpet_restitution: 0.3
+    ball_robot_restitution: 0.45
+    ball_goal_restitution: 0.5
+    link_damping: 0.0
   render:
     width_px: 320
     height_px: 240
