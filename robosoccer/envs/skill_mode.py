@@ -12,7 +12,7 @@ counts, it is the set-up of a set piece. ``aim`` picks the target across the goa
 -y, +1 the post at +y), ``power`` the kick's power. The referee then places the striker at the matching
 approach pose behind the ball (the ball at its left foot, the robot facing the target) and it kicks
 with the kick controller chosen by ``kick_controller``: ``scripted`` (the ``kick_left`` skill) or
-``learned`` (a trained ``kick_q`` table replayed greedily, ``envs.learned_kick``; the striker then stands
+``learned`` (a trained ``kick_q`` table replayed greedily, ``envs.kick_controllers``; the striker then stands
 where that kick was learned relative to the ball, and ``power`` is not used).
 ``height`` is the requested shot height as a fraction of the crossbar; the scripted kick plays ground
 shots and does not use it (recorded in infos as requested, so a kick controller that can lift the

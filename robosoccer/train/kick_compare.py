@@ -4,7 +4,7 @@ Each trial places the ball on a spot (the penalty mark by default) and the robot
 it (0.153 m behind the ball, 0.049 m to its right, facing the goal), in the ready pose with a seeded
 ``pose_noise_rad`` per joint; trial ``i`` draws the same noise for both kicks (common random numbers).
 The scripted kick plays kick_left at full power; the learned one replays its table greedily
-(``envs.learned_kick``). Then the robot holds still for ``hold_s`` (a fall then counts) and the ball
+(``envs.kick_controllers``). Then the robot holds still for ``hold_s`` (a fall then counts) and the ball
 rolls until the referee decides: goal, wide or short (``timeout`` after ``roll_max_s``).
 """
 
