@@ -45,6 +45,14 @@ env:
     moving_speed_mps: 0.1
     stop_speed_mps: 0.03
     stop_time_s: 0.5
+    decide_early: true
+    watch_early: false
+    early_line_margin_m: 0.1
+    early_post_margin_m: 0.05
+    early_robot_margin_m: 0.3
+    early_reach_speed_mps: 1.5
+    early_reach_cap_m: 1.0
+    early_slip_mps: 0.05
 learner:
   algorithm: q_learning
   selection: softmax
