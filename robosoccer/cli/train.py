@@ -1,6 +1,6 @@
-"""``robosoccer train keeper | kick``: train a policy from a YAML config into a run directory.
+"""``robosoccer train keeper | kick | kick_ps``: train a policy from a YAML config into a run directory.
 
-Both trainers take the same arguments and run the same way; what differs (the config model, the
+The trainers take the same arguments and run the same way; what differs (the config model, the
 trainer, the lines printed before and after) is one row of ``TRAINERS``.
 """
 
@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from robosoccer.cli.common import Commands, add_set, load, positive_int, run_dir
-from robosoccer.config import KeeperTrainConfig, KickTrainConfig, StrictModel
+from robosoccer.config import ConfigError, KeeperTrainConfig, KickSearchConfig, KickTrainConfig, StrictModel
 
 
 @dataclass(frozen=True)
@@ -62,6 +62,20 @@ def _summarise_kick(summary: Any, wall_s: float) -> str:
     )
 
 
+def _announce_kick_ps(config: KickSearchConfig, out: Path) -> str:
+    return (
+        f"searching kick_ps (cross-entropy, {config.population} candidates, {config.generations_full} + "
+        f"{config.generations_power} generations, seed {config.seed}) in {out}"
+    )
+
+
+def _summarise_kick_ps(summary: Any, wall_s: float) -> str:
+    return (
+        f"{summary.episodes} episodes ({wall_s:.0f} s): full power {summary.full_speed_mps:.2f} m/s; "
+        f"policy {summary.policy_path}, curve {summary.curve_path}"
+    )
+
+
 TRAINERS = {
     "keeper": Trainer(
         help="train keeper_q or keeper_dqn on launched shots",
@@ -83,6 +97,17 @@ TRAINERS = {
         announce=_announce_kick,
         summarise=_summarise_kick,
     ),
+    "kick_ps": Trainer(
+        help="search the keyframe kick (kick_ps) that takes power as its input",
+        description="Find the learned kick by the cross-entropy method in Kick-v0's targets variant "
+        "(KickSearchConfig): its full-power keyframes, then its power-0 ones. Writes kick_ps.npz and its card, "
+        "curve.csv and progress.json into --out; rerunning resumes there.",
+        example_config="configs/kick_ps.yaml",
+        model=KickSearchConfig,
+        trainer=("robosoccer.train.kick_search", "search_kick"),
+        announce=_announce_kick_ps,
+        summarise=_summarise_kick_ps,
+    ),
 }
 
 
@@ -103,6 +128,8 @@ def train_command(args: argparse.Namespace) -> int:
     trainer = TRAINERS[args.what]
     config = load(args.config, trainer.model, args.set)
     if args.episodes:
+        if "episodes" not in type(config).model_fields:
+            raise ConfigError(f"train {args.what} has no episode count: set its generations with --set")
         config = config.model_copy(update={"episodes": args.episodes})
     out = run_dir(args)
     print(trainer.announce(config, out))

@@ -20,7 +20,14 @@ from robosoccer.config.env import (
 )
 from robosoccer.config.fossel2010 import Fossel2010Config
 from robosoccer.config.keeper import DQNConfig, FosselStateConfig, KeeperRulesConfig, KeeperTrainConfig, QLearnerConfig
-from robosoccer.config.kick import KickEnvConfig, KickLearnerConfig, KickRewardConfig, KickTrainConfig
+from robosoccer.config.kick import (
+    KickCompareConfig,
+    KickEnvConfig,
+    KickLearnerConfig,
+    KickRewardConfig,
+    KickSearchConfig,
+    KickTrainConfig,
+)
 from robosoccer.config.match import MatchConfig, ShootoutConfig, ShootoutSideConfig
 from robosoccer.config.presets import KEEPER_DRILL, EnvPresetModel, KeeperDrillModel, SkillDuelModel
 from robosoccer.config.rspso2020 import OptimiserComparisonConfig, Rspso2020Config, RSPSOStrikerConfig
@@ -60,9 +67,11 @@ __all__ = [
     "KeeperTrainConfig",
     "QLearnerConfig",
     # the learned kick
+    "KickCompareConfig",
     "KickEnvConfig",
     "KickLearnerConfig",
     "KickRewardConfig",
+    "KickSearchConfig",
     "KickTrainConfig",
     # self-play
     "SelfPlayConfig",

@@ -57,6 +57,13 @@ class KickEnvConfig(StrictModel):
     pose_noise_rad: float = Field(
         0.0, ge=0, le=0.1, description="uniform noise on the start pose; 0: the paper's fixed reset"
     )
+    ball_noise_m: float = Field(
+        0.0, ge=0, le=0.05, description="uniform noise on the ball's x and y at every reset; 0: on its spot"
+    )
+    actions: Literal["moves", "targets"] = Field(
+        "moves",
+        description="moves: the paper's 80 two-joint bucket moves; targets: the five leg angles themselves (rad)",
+    )
     fall_tilt_deg: float = Field(45.0, gt=0, lt=90)
     reward_profile: Literal["claes2009"] = "claes2009"
     reward: KickRewardConfig = KickRewardConfig()
@@ -99,3 +106,70 @@ class KickTrainConfig(StrictModel):
     validation_seed: int = Field(7, ge=0, description="seeds the replays' tie-breaking (and start noise)")
     env: KickEnvConfig = KickEnvConfig()
     learner: KickLearnerConfig = KickLearnerConfig()
+
+
+def _search_env() -> KickEnvConfig:
+    return KickEnvConfig(actions="targets", pose_noise_rad=0.02, ball_noise_m=0.01)
+
+
+class KickSearchConfig(StrictModel):
+    """``robosoccer train kick_ps`` (configs/kick_ps.yaml): the keyframe kick found by the cross-entropy
+    method in Kick-v0's ``targets`` variant, from the leg standing still.
+
+    Stage ``full``: the power-1 keyframes, scored by Kick-v0's own reward. Stage ``power``: the power-0
+    keyframes, the full ones fixed, scored at each of ``powers`` with the shot paid for hitting the
+    wanted speed, ``power`` times the full kick's mean top speed. Every generation samples
+    ``population`` candidates around the mean, scores each on the same ``episodes_per_candidate``
+    noisy starts, and refits the mean and spread to the best ``elite``.
+    """
+
+    seed: int = Field(0, ge=0)
+    population: int = Field(20, ge=4, le=256)
+    elite: int = Field(5, ge=2, le=64)
+    generations_full: int = Field(40, ge=1, le=1000)
+    generations_power: int = Field(12, ge=0, le=1000)
+    episodes_per_candidate: int = Field(2, ge=1, le=32)
+    powers: list[float] = Field([0.3, 0.65], min_length=1, description="stage power's powers, each in [0, 1)")
+    start_duration_s: float = Field(0.2, gt=0, le=0.5, description="every keyframe's duration at the start")
+    sigma_pitch_rad: float = Field(0.35, gt=0, le=2.0, description="the first generation's spread of the pitch angles")
+    sigma_roll_rad: float = Field(
+        0.08, gt=0, le=2.0, description="and of the two rolls (they tip the robot sideways: a smaller spread)"
+    )
+    sigma_duration_s: float = Field(0.08, gt=0, le=0.5, description="and of the durations")
+    sigma_keep: float = Field(
+        0.6, ge=0, lt=1, description="the share of the old spread kept at each refit (0: the elite's alone)"
+    )
+    sigma_floor: float = Field(0.02, ge=0, le=0.5, description="the spread never shrinks below this fraction")
+    validation_episodes: int = Field(10, ge=1, le=200, description="noisy starts that choose each stage's result")
+    validation_seed: int = Field(7, ge=0)
+    env: KickEnvConfig = Field(default_factory=_search_env)
+
+    @model_validator(mode="after")
+    def _consistent(self) -> KickSearchConfig:
+        if self.elite >= self.population:
+            raise ValueError(f"elite ({self.elite}) must be smaller than population ({self.population})")
+        if any(not 0.0 <= p < 1.0 for p in self.powers):
+            raise ValueError(f"powers must each lie in [0, 1), got {self.powers}")
+        if self.env.actions != "targets":
+            raise ValueError("env.actions must be 'targets': the keyframe kick commands angles")
+        return self
+
+
+class KickCompareConfig(StrictModel):
+    """``robosoccer experiment kick_compare`` (configs/kick_compare.yaml): the learned kick against the
+    scripted one on an empty goal, from the penalty mark and from the centre spot."""
+
+    trials: int = Field(100, ge=1, le=10000, description="kicks per kick and spot at full power")
+    seed: int = Field(0, ge=0, description="trial i draws its noise from episode_seed(seed, i), the same for both")
+    pose_noise_rad: float = Field(0.02, ge=0, le=0.1, description="uniform noise per joint on the ready pose")
+    ball_noise_m: float = Field(0.01, ge=0, le=0.05, description="uniform noise on the ball's x and y")
+    hold_s: float = Field(0.5, ge=0, le=10, description="the robot holds still this long after the kick")
+    learned_kick: str = Field("kick_ps", min_length=1, description="a policy name in policies/ or a .npz path")
+    powers: list[float] = Field([0.0, 0.25, 0.5, 0.75], description="the power sweep's powers (from the mark)")
+    power_trials: int = Field(20, ge=1, le=1000, description="kicks per kick and power in the sweep")
+
+    @model_validator(mode="after")
+    def _powers_in_range(self) -> KickCompareConfig:
+        if any(not 0.0 <= p <= 1.0 for p in self.powers):
+            raise ValueError(f"powers must each lie in [0, 1], got {self.powers}")
+        return self

@@ -13,11 +13,15 @@ foot (``kick_scene``), then the learner drives the left leg.
 - Action ``Discrete(80)`` (``learning.kick_mdp.KICK_ACTIONS``): two joints one bucket each. An
   unsupported move (past an end bucket) moves nothing, costs ``unsupported_penalty`` and still takes
   its time step; ``infos["action_mask"]`` says which moves are supported next.
+  With ``actions: targets`` (the variant the keyframe kick is searched in) the action is instead
+  ``Box`` of the five leg angles to command (rad, clipped to the joints' ranges); nothing is unsupported.
 - Reward ``claes2009`` (``KickRewardConfig``), each term in ``infos["reward_terms"]``: ``zmp`` every
   step (the ZMP of eq. 8-9 from the CoM's position and its acceleration over the last step, against
   the right sole's rectangle), ``unsupported``; ``shot`` once, on the step the kicked ball has left
   the foot (its top speed so far times straightness: the cosine of the angle between its velocity and
-  the line to the goal's centre), so the learner is paid for the shot when it makes it, not 1-2 s later
+  the line to the goal's centre; with ``reset(options={"wanted_speed_mps": v})`` the speed is paid up
+  to v and the excess taken off again, ``v - |speed - v|``, so a kick told how hard to shoot is paid for
+  shooting that hard), so the learner is paid for the shot when it makes it, not 1-2 s later
   (a ball still touching the robot at the end is paid then, from its travel); at the end ``fall`` (the
   torso tilted past ``fall_tilt_deg``: the episode ends there) and ``goal``.
 - The episode terminates after T decisions plus ``hold_s`` of holding still and the ball's roll to
@@ -64,7 +68,10 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         self.support = SupportRectangle(*self.scene.robot.sole_rectangle_xy(STANCE_FOOT))
         n, steps = self.config.buckets, self.config.learner_steps
         self.observation_space = spaces.MultiDiscrete([n] * len(KICK_JOINTS) + [steps + 1])
-        self.action_space = spaces.Discrete(len(KICK_ACTIONS))
+        self.action_space: spaces.Space = spaces.Discrete(len(KICK_ACTIONS))
+        if self.config.actions == "targets":
+            lower, upper = ACTUATED_LOWER_RAD[self.leg], ACTUATED_UPPER_RAD[self.leg]
+            self.action_space = spaces.Box(lower, upper, dtype=np.float64)
         self.substeps = PHYSICS_HZ // self.config.decision_hz
         self.dt_s = 1.0 / self.config.decision_hz
         self.goal_centre = np.array([GOAL_LINE_X_M, 0.0])
@@ -82,14 +89,17 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         self.t = 0
         self.done = False
         self._shot_paid: float | None = None
+        self.wanted_speed_mps = self._wanted_speed(options)
         angles = self.scene.robot.joint_positions()[self.leg]
         return self._observation(angles), self._info(angles, {term: 0.0 for term in TERMS}, True, None)
 
     def step(self, action):
         if self.done:
             raise RuntimeError("step() after the episode ended: call reset()")
-        index = self._validated(action)
-        self.leg_targets, supported = self.buckets.move(self.leg_targets, KICK_ACTIONS[index])
+        if self.config.actions == "targets":
+            self.leg_targets, supported = self._validated_targets(action), True
+        else:
+            self.leg_targets, supported = self.buckets.move(self.leg_targets, KICK_ACTIONS[self._validated(action)])
         self.scene.targets[self.leg] = self.leg_targets
         robot = self.scene.robot
         robot.set_targets(self.scene.targets)
@@ -149,18 +159,30 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         return not scene.client.getContactPoints(scene.ball.body_id, scene.robot.body_id)
 
     def _travel(self) -> np.ndarray:
-        return self.scene.ball.position()[:2] - np.array(self.scene.ball_start_xy)
+        return self.scene.ball.position()[:2] - np.array(self.scene.ball_placed_xy)
 
     def _straightness(self, direction: np.ndarray) -> float:
         """cos of the angle between ``direction`` and the line from the ball's start to the goal's centre
         (0 for a ball going sideways or back, or not moving)."""
         if np.hypot(*direction) < 1e-6:
             return 0.0
-        wanted = self.goal_centre - np.array(self.scene.ball_start_xy)
+        wanted = self.goal_centre - np.array(self.scene.ball_placed_xy)
         return max(0.0, exact.dot(direction, wanted) / (exact.norm(direction) * exact.norm(wanted)))
 
     def _shot_value(self, direction: np.ndarray) -> float:
-        return self.config.reward.speed_weight * self.scene.ball_top_speed_mps * self._straightness(direction)
+        speed = self.scene.ball_top_speed_mps
+        if self.wanted_speed_mps is not None:
+            speed = self.wanted_speed_mps - abs(speed - self.wanted_speed_mps)
+        return self.config.reward.speed_weight * speed * self._straightness(direction)
+
+    @staticmethod
+    def _wanted_speed(options: dict | None) -> float | None:
+        wanted = (options or {}).get("wanted_speed_mps")
+        if wanted is None:
+            return None
+        if isinstance(wanted, bool) or not isinstance(wanted, (int, float)) or not 0 < wanted < 20:
+            raise ValueError(f"options['wanted_speed_mps'] must be a speed in (0, 20) m/s, got {wanted!r}")
+        return float(wanted)
 
     def _observation(self, angles: np.ndarray) -> np.ndarray:
         return np.array([*self.buckets.index(angles), self.t], dtype=np.int64)
@@ -173,11 +195,12 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
             "time_s": self.t * self.dt_s,
             "joint_angles_rad": angles,
             "joint_targets_rad": self.leg_targets.copy(),
-            "action_mask": self.buckets.supported(self.leg_targets),
             "unsupported": not supported,
             "reward_terms": terms,
             "ball_top_speed_mps": self.scene.ball_top_speed_mps,
         }
+        if self.config.actions == "moves":
+            info["action_mask"] = self.buckets.supported(self.leg_targets)
         if self.t > 0:
             info["zmp_foot_xy_m"] = self._zmp_foot.copy()
             info["zmp_depth_m"] = self.support.depth(self._zmp_foot)
@@ -187,6 +210,17 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
             info["ball_distance_m"] = float(np.hypot(*travel))
             info["straightness"] = self._straightness(travel) if np.hypot(*travel) >= 0.01 else 0.0
         return info
+
+    def _validated_targets(self, action) -> np.ndarray:
+        box = self.action_space
+        assert isinstance(box, spaces.Box)
+        try:
+            value = np.asarray(action, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"action must be {box.shape[0]} leg angles (rad), got {action!r}") from None
+        if value.shape != box.shape or not np.all(np.isfinite(value)):
+            raise ValueError(f"action must be {box.shape[0]} finite leg angles (rad), got {action!r}")
+        return np.clip(value, box.low, box.high)
 
     def _validated(self, action) -> int:
         if isinstance(action, (bool, np.bool_)):

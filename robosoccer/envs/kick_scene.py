@@ -67,6 +67,7 @@ class KickScene(OwnsPhysicsWorld):
         self.field = Field(self.client)
         self.ball = Ball(self.client)
         self.ball_start_xy = ball_spot_xy(config.ball_spot)
+        self.ball_placed_xy = self.ball_start_xy  # where this episode's ball was put (the spot, or near it)
         self.robot_xy = robot_start(self.ball_start_xy, config.robot_behind_m, config.robot_right_m)
         self.robot = Nao(self.client, self.field.ground_id, position=(*self.robot_xy, 0.0), yaw_rad=math.pi)
         self.referee = Referee(self.field.goal, config.referee)
@@ -91,9 +92,10 @@ class KickScene(OwnsPhysicsWorld):
             self.robot.set_asleep(False)
             self.targets = targets.copy()
             self.robot.set_targets(self.targets)
+            self.ball.reset(self._ball_xyz(rng))
             self._reset_counters()
             return com_velocity.copy()
-        pose = self.place(rng)
+        pose = self.place(rng, ball_noise=noise != 0.0)  # the snapshot keeps the ball on its spot
         player = MotionPlayer()
         player.start(self._balance, pose)
         substeps = PHYSICS_HZ // BALANCE_HZ
@@ -111,19 +113,27 @@ class KickScene(OwnsPhysicsWorld):
         self._reset_counters()
         return com_velocity
 
-    def place(self, rng: np.random.Generator) -> np.ndarray:
-        """The world as loaded, the ball on its spot and the robot at its place in the ready pose (with
-        ``pose_noise_rad`` per joint); returns that pose."""
+    def place(self, rng: np.random.Generator, ball_noise: bool = True) -> np.ndarray:
+        """The world as loaded, the ball on its spot (moved by ``ball_noise_m`` if ``ball_noise``) and the
+        robot at its place in the ready pose (with ``pose_noise_rad`` per joint); returns that pose."""
         noise = self.config.pose_noise_rad
         self.client.restoreState(stateId=self._loaded)
         self.robot.set_asleep(False)
         pose = STAND_POSE_ARRAY + (rng.uniform(-noise, noise, STAND_POSE_ARRAY.shape) if noise else 0.0)
         self.robot.reset((*self.robot_xy, 0.0), math.pi, pose)
-        self.ball.reset((*self.ball_start_xy, BALL_RADIUS_M))
+        self.ball_placed_xy = self.ball_start_xy
+        self.ball.reset(self._ball_xyz(rng) if ball_noise else (*self.ball_start_xy, BALL_RADIUS_M))
         self.client.performCollisionDetection()
         self.targets = np.asarray(pose, dtype=np.float64).copy()
         self._reset_counters()
         return pose
+
+    def _ball_xyz(self, rng: np.random.Generator) -> tuple[float, float, float]:
+        """The ball's spot, moved up to ``ball_noise_m`` along x and y (no draw when there is no noise)."""
+        noise = self.config.ball_noise_m
+        dx, dy = rng.uniform(-noise, noise, 2) if noise else (0.0, 0.0)
+        self.ball_placed_xy = (self.ball_start_xy[0] + float(dx), self.ball_start_xy[1] + float(dy))
+        return (*self.ball_placed_xy, BALL_RADIUS_M)
 
     def _reset_counters(self) -> None:
         self.physics_steps = 0

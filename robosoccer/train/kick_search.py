@@ -1,0 +1,324 @@
+"""``robosoccer train kick_ps``: the keyframe kick (``learning.kick_keyframes``) found by the
+cross-entropy method in ``robosoccer/Kick-v0``'s ``targets`` variant (``KickSearchConfig``).
+
+Why this method: the tabular learner of Claes 2009 found a standing kick in one of three seeds and lost
+it again (docs/kick.md); a search over a few keyframes needs no bucketing of the state, keeps what it
+found (the mean moves only towards candidates that scored), and the same 24 numbers at power 0 make
+the wanted strength an input.
+
+Each generation samples ``population`` candidates from a diagonal Gaussian around the mean, plays each
+on the same ``episodes_per_candidate`` starts (seeds ``episode_seed(seed, generation * K + j)``: common
+random numbers, so candidates differ by what they do, not by their luck), and refits the mean and the
+spread to the ``elite`` best (the new spread keeps ``sigma_keep`` of the old, so it shrinks slowly, and
+stays above ``sigma_floor`` of its start). After each stage the
+mean and the best candidate seen are replayed on ``validation_episodes`` starts of ``validation_seed``
+and the better one is kept.
+
+The run directory: ``progress.json`` (the search's state after the last finished generation, the
+Generator's included, so a rerun resumes exactly where it stopped), ``curve.csv`` (one row per
+generation), ``validation.json`` and the policy ``kick_ps.npz`` + ``kick_ps.json``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from robosoccer.config import KickSearchConfig
+from robosoccer.envs.kick import FALLEN, KickEnv
+from robosoccer.files import write_atomically
+from robosoccer.learning.kick_keyframes import KeyframeKick, bounded, save_keyframe_kick, still
+from robosoccer.learning.kick_mdp import KICK_JOINTS
+from robosoccer.train.drill import episode_seed
+from robosoccer.train.runs import one_run_at_a_time, source_commit
+
+CURVE_FIELDS = (
+    "stage",
+    "generation",
+    "episodes",
+    "mean_return",
+    "elite_return",
+    "best_return",
+    "elite_top_speed_mps",
+    "elite_fall_rate",
+    "elite_goal_rate",
+    "sigma_mean",
+    "wall_s",
+)
+STAGES = ("full", "power")
+
+
+@dataclass(frozen=True)
+class KickPlay:
+    """One episode of a keyframe kick."""
+
+    reward: float
+    outcome: str
+    top_speed_mps: float
+    distance_m: float
+    straightness: float
+
+    @property
+    def fell(self) -> bool:
+        return self.outcome == FALLEN
+
+
+def play(env: KickEnv, kick: KeyframeKick, power: float, seed: int, wanted_speed_mps: float | None = None) -> KickPlay:
+    """Play ``kick`` at ``power`` for one episode of ``env`` (a ``targets`` Kick-v0)."""
+    options = None if wanted_speed_mps is None else {"wanted_speed_mps": wanted_speed_mps}
+    _, info = env.reset(seed=seed, options=options)
+    start = np.asarray(info["joint_targets_rad"], dtype=np.float64)
+    total, done = 0.0, False
+    while not done:
+        offsets = kick.offsets(power, env.t * env.dt_s + env.dt_s)  # where the leg should be at the step's end
+        _, reward, done, _, info = env.step(start + offsets)
+        total += reward
+    return KickPlay(total, info["outcome"], info["ball_top_speed_mps"], info["ball_distance_m"], info["straightness"])
+
+
+@dataclass
+class SearchState:
+    """Where the search stands (progress.json)."""
+
+    stage: str
+    generation: int
+    mean: list[float]
+    sigma: list[float]
+    best: list[float]
+    best_return: float
+    full: list[float] | None  # the full stage's result, once it is done
+    full_speed_mps: float | None
+    episodes: int
+    wall_s: float
+    rng: dict[str, Any]
+
+
+def _start_state(config: KickSearchConfig) -> SearchState:
+    mean = still(config.start_duration_s)
+    roll = np.array([joint.endswith("Roll") for joint in KICK_JOINTS])
+    sigma = np.empty_like(mean)
+    sigma[:, 0] = config.sigma_duration_s
+    sigma[:, 1:] = np.where(roll, config.sigma_roll_rad, config.sigma_pitch_rad)
+    rng = np.random.default_rng([config.seed, 1])
+    return SearchState(
+        "full",
+        0,
+        mean.ravel().tolist(),
+        sigma.ravel().tolist(),
+        mean.ravel().tolist(),
+        -math.inf,
+        None,
+        None,
+        0,
+        0.0,
+        dict(rng.bit_generator.state),
+    )
+
+
+class KickSearch:
+    def __init__(self, config: KickSearchConfig, out: Path) -> None:
+        self.config = config
+        self.out = out
+        self.env = KickEnv(config.env)
+        self.start_sigma = _start_state(config).sigma
+
+    # --- scoring -----------------------------------------------------------------------------------
+    def kick(self, state: SearchState, x: np.ndarray) -> KeyframeKick:
+        if state.stage == "full":
+            keys = bounded(x)
+            return KeyframeKick(keys, keys)
+        assert state.full is not None
+        return KeyframeKick(bounded(state.full), bounded(x))
+
+    def trials(self, state: SearchState) -> list[tuple[float, float | None]]:
+        """(power, wanted speed) of the stage's episodes."""
+        if state.stage == "full":
+            return [(1.0, None)]
+        assert state.full_speed_mps is not None
+        return [(p, p * state.full_speed_mps) for p in self.config.powers]
+
+    def score(self, state: SearchState, x: np.ndarray, seeds: list[int]) -> list[KickPlay]:
+        kick = self.kick(state, x)
+        return [play(self.env, kick, p, s, wanted) for p, wanted in self.trials(state) for s in seeds]
+
+    # --- one generation ----------------------------------------------------------------------------
+    def generation(self, state: SearchState) -> dict[str, Any]:
+        c = self.config
+        rng = np.random.default_rng()
+        rng.bit_generator.state = state.rng
+        mean, sigma = np.array(state.mean), np.array(state.sigma)
+        candidates = mean + sigma * rng.standard_normal((c.population, mean.size))
+        candidates[0] = mean  # the mean competes too: a generation of worse samples cannot drag it down
+        candidates = np.array([bounded(x).ravel() for x in candidates])
+        base = state.generation * c.episodes_per_candidate
+        seeds = [episode_seed(c.seed, base + j) for j in range(c.episodes_per_candidate)]
+        plays = [self.score(state, x, seeds) for x in candidates]
+        returns = np.array([np.mean([p.reward for p in ps]) for ps in plays])
+        order = np.argsort(-returns, kind="stable")[: c.elite]
+        elite = candidates[order]
+        floor = c.sigma_floor * np.array(self.start_sigma)
+        state.mean = elite.mean(axis=0).tolist()
+        spread = c.sigma_keep * sigma + (1.0 - c.sigma_keep) * elite.std(axis=0)  # shrinks slowly: no early stall
+        state.sigma = np.maximum(spread, floor).tolist()
+        if returns[order[0]] > state.best_return:
+            state.best_return, state.best = float(returns[order[0]]), candidates[order[0]].tolist()
+        state.rng = dict(rng.bit_generator.state)
+        state.generation += 1
+        state.episodes += sum(len(ps) for ps in plays)
+        elite_plays = [p for i in order for p in plays[i]]
+        return {
+            "stage": state.stage,
+            "generation": state.generation,
+            "episodes": state.episodes,
+            "mean_return": round(float(returns.mean()), 3),
+            "elite_return": round(float(returns[order].mean()), 3),
+            "best_return": round(state.best_return, 3),
+            "elite_top_speed_mps": round(float(np.mean([p.top_speed_mps for p in elite_plays])), 4),
+            "elite_fall_rate": round(float(np.mean([p.fell for p in elite_plays])), 4),
+            "elite_goal_rate": round(float(np.mean([p.outcome == "goal" for p in elite_plays])), 4),
+            "sigma_mean": round(float(np.mean(state.sigma)), 5),
+        }
+
+    def validate(self, state: SearchState, x: np.ndarray) -> dict[str, float]:
+        c = self.config
+        seeds = [episode_seed(c.validation_seed, j) for j in range(c.validation_episodes)]
+        plays = self.score(state, np.asarray(x), seeds)
+        return {
+            "mean_return": float(np.mean([p.reward for p in plays])),
+            "top_speed_mps": float(np.mean([p.top_speed_mps for p in plays])),
+            "fall_rate": float(np.mean([p.fell for p in plays])),
+            "goal_rate": float(np.mean([p.outcome == "goal" for p in plays])),
+        }
+
+    def finish_stage(self, state: SearchState) -> dict[str, Any]:
+        """Validate the mean and the best candidate; keep the better one as the stage's result."""
+        checked = {name: self.validate(state, np.array(x)) for name, x in (("mean", state.mean), ("best", state.best))}
+        chosen = max(checked, key=lambda name: checked[name]["mean_return"])
+        result = np.array(state.mean if chosen == "mean" else state.best)
+        record = {
+            "stage": state.stage,
+            "chosen": chosen,
+            **{f"{k}_{n}": v for n, f in checked.items() for k, v in f.items()},
+        }
+        if state.stage == "full":
+            state.full = result.tolist()
+            state.full_speed_mps = checked[chosen]["top_speed_mps"]
+            start = _start_state(self.config)
+            state.stage, state.generation = "power", 0
+            state.mean, state.sigma = list(state.full), start.sigma
+            state.best, state.best_return = list(state.full), -math.inf
+        else:
+            state.stage, state.mean = "done", result.tolist()
+        return record
+
+
+def _load(out: Path, config: KickSearchConfig) -> tuple[SearchState, list[dict[str, Any]]]:
+    path = out / "progress.json"
+    if not path.exists():
+        return _start_state(config), []
+    saved = json.loads(path.read_text())
+    if saved["config"] != config.model_dump(mode="json"):
+        raise ValueError(f"{path}: the run was started with another config; use a new --out or the same config")
+    state = SearchState(**saved["state"])
+    _trim_curve(out, state, config)
+    return state, saved["validations"]
+
+
+def _trim_curve(out: Path, state: SearchState, config: KickSearchConfig) -> None:
+    """Drop curve rows of generations the saved state has not finished (a crash after the row was written)."""
+    path = out / "curve.csv"
+    if not path.exists():
+        return
+    finished = {
+        "full": state.generation if state.stage == "full" else config.generations_full,
+        "power": {"full": 0, "power": state.generation}.get(state.stage, config.generations_power),
+    }
+    with path.open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    kept = [row for row in rows if int(row["generation"]) <= finished[row["stage"]]]
+    if len(kept) != len(rows):
+        with path.open("w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=CURVE_FIELDS)
+            writer.writeheader()
+            writer.writerows(kept)
+
+
+def _save(out: Path, config: KickSearchConfig, state: SearchState, validations: list[dict[str, Any]]) -> None:
+    data = {"config": config.model_dump(mode="json"), "state": asdict(state), "validations": validations}
+    write_atomically(out / "progress.json", (json.dumps(data, indent=1) + "\n").encode())
+
+
+def _append_curve(out: Path, row: dict[str, Any]) -> None:
+    path = out / "curve.csv"
+    new = not path.exists()
+    with path.open("a", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=CURVE_FIELDS)
+        if new:
+            writer.writeheader()
+        writer.writerow(row)
+
+
+@dataclass(frozen=True)
+class KickSearchSummary:
+    policy_path: Path | None
+    curve_path: Path
+    episodes: int
+    full_speed_mps: float
+    interrupted: bool = False
+
+
+@one_run_at_a_time
+def search_kick(config: KickSearchConfig, out: str | Path, progress: bool = True) -> KickSearchSummary:
+    """Run (or resume) the search into ``out``; Ctrl-C stops it after the last finished generation."""
+    from tqdm import tqdm
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    state, validations = _load(out, config)
+    search = KickSearch(config, out)
+    total = config.generations_full + config.generations_power
+    done = state.generation + (config.generations_full if state.stage != "full" else 0)
+    bar = tqdm(total=total, initial=min(done, total), desc="kick_ps", unit="gen", disable=not progress)
+    interrupted = False
+    try:
+        while state.stage != "done":
+            limit = config.generations_full if state.stage == "full" else config.generations_power
+            if state.generation >= limit:
+                validations.append(search.finish_stage(state))
+                _save(out, config, state, validations)
+                continue
+            started = time.perf_counter()
+            row = search.generation(state)
+            state.wall_s += time.perf_counter() - started
+            _append_curve(out, {**row, "wall_s": round(state.wall_s, 1)})
+            _save(out, config, state, validations)  # a crash before this: the rerun trims the curve
+            bar.update(1)
+            bar.set_postfix(stage=row["stage"], elite=row["elite_return"], speed=row["elite_top_speed_mps"])
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        bar.close()
+        search.env.close()
+    curve = out / "curve.csv"
+    if interrupted:
+        return KickSearchSummary(None, curve, state.episodes, state.full_speed_mps or 0.0, interrupted=True)
+    assert state.full is not None and state.full_speed_mps is not None
+    kick = KeyframeKick(bounded(state.full), bounded(state.mean))
+    path = save_keyframe_kick(
+        kick,
+        out / "kick_ps.npz",
+        config,
+        full_speed_mps=state.full_speed_mps,
+        validations=validations,
+        episodes=state.episodes,
+        wall_s=round(state.wall_s, 1),
+        made_with=f"robosoccer train kick_ps (seed {config.seed}) at {source_commit()}",
+    )
+    return KickSearchSummary(path, curve, state.episodes, state.full_speed_mps)
