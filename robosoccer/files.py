@@ -111,3 +111,19 @@ def card_section(card: dict[str, Any], weights_path: str | Path, key: str, model
         return validate(model, card.get(key), f"{card_path(weights_path)}: {key}")
     except ConfigError as error:
         raise PolicyFileError(str(error)) from None
+
+
+def learned_kick_path(name_or_path: str) -> Path:
+    """A learned kick: a policy name in ``policies/`` (``kick_ps``) or a path to its ``.npz`` file."""
+    if name_or_path.endswith(".npz"):
+        return Path(name_or_path)
+    return POLICY_DIR / f"{name_or_path}.npz"
+
+
+def kick_model_path(kick_controller: str, learned_kick: str) -> Path:
+    """Where the kick model of a kick controller lies: ``policies/kick_model.json`` for the scripted
+    kick, ``NAME_model.json`` beside a learned kick's ``NAME.npz``."""
+    if kick_controller == "scripted":
+        return POLICY_DIR / "kick_model.json"
+    weights = learned_kick_path(learned_kick)
+    return weights.with_name(f"{weights.stem}_model.json")

@@ -38,6 +38,7 @@ class DuelResult:
     keeper_fallen: bool
     striker: str = ""
     keeper: str = ""
+    kick: str | None = None  # the striker's kick controller in skill mode (None: joint mode, its own joints)
     rewards: dict[str, float] = field(default_factory=dict)  # each agent's reward at the end
     wall_s: float = field(default=0.0, compare=False)  # the time it took, not part of what happened
 
@@ -64,7 +65,21 @@ class MatchResult:
         return "\n".join(lines)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"kind": "duels", "counts": self.counts(), "duels": [d.to_dict() for d in self.duels]}
+        """The counts and every duel; ``striker``, ``keeper`` and ``kick`` name the sides when every duel had
+        the same (None otherwise)."""
+
+        def same(key: str) -> Any:
+            values = {getattr(d, key) for d in self.duels}
+            return values.pop() if len(values) == 1 else None
+
+        return {
+            "kind": "duels",
+            "striker": same("striker"),
+            "keeper": same("keeper"),
+            "kick": same("kick"),
+            "counts": self.counts(),
+            "duels": [d.to_dict() for d in self.duels],
+        }
 
 
 def _name(policy: Policy) -> str:
@@ -119,6 +134,7 @@ def play_duel(
         keeper_fallen=infos[KEEPER]["fallen"],
         striker=_name(striker),
         keeper=_name(keeper),
+        kick=env.kick_controller if env.action_mode == "skill" else None,
         rewards={agent: float(r) for agent, r in rewards.items()},
         wall_s=round(time.perf_counter() - started, 3),
     )

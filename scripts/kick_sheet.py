@@ -1,7 +1,8 @@
-"""Draw docs/kick.png: the scripted kick (top row) and the shipped learned kick (bottom row) from the
-paper's set-up on the centre spot, seen from the side at the same moments, with the ball's speed.
+"""Draw docs/kick.png: the scripted kick (top row) and the shipped learned kick (bottom row) on the
+centre spot, each robot where its kick wants the ball, seen from the side at the same moments, with
+the ball's speed.
 
-    python scripts/kick_sheet.py [--out docs/kick.png] [--policy policies/kick_q.npz]
+    python scripts/kick_sheet.py [--out docs/kick.png] [--policy kick_ps]
 """
 
 from __future__ import annotations
@@ -18,19 +19,21 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from robosoccer.config import KickEnvConfig  # noqa: E402
-from robosoccer.envs.kick_controllers import KickController, LearnedKick, ScriptedKick  # noqa: E402
+from robosoccer.envs.kick_controllers import make_kick_controller  # noqa: E402
 from robosoccer.envs.kick_scene import BALANCE_HZ, KickScene  # noqa: E402
 from robosoccer.envs.render import render_view  # noqa: E402
+from robosoccer.sim.skills.kick import ball_position_for_kick  # noqa: E402
 from robosoccer.sim.world import PHYSICS_HZ  # noqa: E402
 
 MOMENTS_S = (1.1, 1.5, 1.8, 1.95, 2.4, 3.2)
 WIDTH, HEIGHT = 240, 200
 
 
-def frames(controller: str, learned: LearnedKick, config: KickEnvConfig) -> list[Image.Image]:
-    scene = KickScene(config)
+def frames(controller: str, policy: str) -> list[Image.Image]:
+    kick = make_kick_controller(controller, 1.0 / BALANCE_HZ, policy)
+    behind, right = kick.ball_offset or ball_position_for_kick("left")
+    scene = KickScene(KickEnvConfig(ball_spot="centre", robot_behind_m=behind, robot_right_m=right))
     pose = scene.place(np.random.default_rng(0))
-    kick: KickController = ScriptedKick(1.0 / BALANCE_HZ) if controller == "scripted" else learned
     kick.start(pose, 1.0)
     images, control_step = [], 0
     for moment in MOMENTS_S:
@@ -54,11 +57,9 @@ def frames(controller: str, learned: LearnedKick, config: KickEnvConfig) -> list
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=REPO / "docs" / "kick.png")
-    parser.add_argument("--policy", default="kick_q")
+    parser.add_argument("--policy", default="kick_ps", help="the learned kick's policy name or .npz path")
     args = parser.parse_args()
-    learned = LearnedKick.load(args.policy, 1.0 / BALANCE_HZ)
-    config = learned.learner.env_settings
-    rows = [frames(controller, learned, config) for controller in ("scripted", "learned")]
+    rows = [frames(controller, args.policy) for controller in ("scripted", "learned")]
     sheet = Image.new("RGB", (WIDTH * len(MOMENTS_S), HEIGHT * 2), (255, 255, 255))
     for r, row in enumerate(rows):
         for c, image in enumerate(row):

@@ -139,7 +139,7 @@ def test_the_learned_kick_plays_as_the_strikers_kick_controller(tmp_path):
     finally:
         env.close()
     missing = PenaltyEnvConfig(action_mode="skill", kick_controller="learned", learned_kick=str(tmp_path / "no.npz"))
-    with pytest.raises(ValueError, match="no such Q-table"):
+    with pytest.raises(ValueError, match="no such learned kick"):
         PenaltyEnv(missing)
 
 
@@ -158,18 +158,22 @@ def test_validation_keeps_the_checkpoint_whose_greedy_replays_did_best(tmp_path)
 
 @pytest.mark.slow
 def test_the_kick_comparison_plays_both_kicks_from_the_same_start(tmp_path):
-    from robosoccer.train.kick_compare import compare_kicks, summary
+    from robosoccer.config import KickCompareConfig
+    from robosoccer.train.kick_compare import CompareJob, run_job, summarise
 
     policy = train_kick(tiny(2), tmp_path / "run", progress=False).policy_path
-    results = compare_kicks(str(policy), trials=2, seed=4)
-    assert [(r.controller, r.trial) for r in results] == [
-        ("scripted", 0),
-        ("learned", 0),
-        ("scripted", 1),
-        ("learned", 1),
+    config = KickCompareConfig(trials=2, seed=4, learned_kick=str(policy), powers=[0.5], power_trials=1)
+    results = [
+        trial
+        for controller in ("scripted", "learned")
+        for spot in ("penalty_mark", "centre")
+        for trial in run_job(CompareJob(controller, spot, 1.0, 0, 2, config))
     ]
-    table = summary(results)
+    results += run_job(CompareJob("scripted", "penalty_mark", 0.5, 0, 1, config))
+    results += run_job(CompareJob("learned", "penalty_mark", 0.5, 0, 1, config))
+    table = summarise(config, results)
     # The scripted kick from the penalty mark scores (the skill's own promise: at least 3 m, within 10 deg).
-    assert table["scripted"]["goals"] == 2 and table["scripted"]["falls"] == 0
-    assert table["learned"]["trials"] == 2
+    assert table["scripted"]["goal_rate_mark"] == 1.0 and table["scripted"]["spots"]["penalty_mark"]["falls"] == 0
+    assert table["learned"]["trials"] == 2 and table["learned"]["kicks"] == 4
+    assert table["scripted"]["power_sweep"][0]["ball_speed_mps"] < table["scripted"]["ball_speed_mps"]
     assert all(r.outcome in {"goal", "wide", "short", "timeout"} for r in results)

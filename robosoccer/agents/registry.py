@@ -53,10 +53,10 @@ def _keeper_dqn(env: DuelEnv, agent: str) -> Policy:
 
 def _rspso_striker(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.rspso_striker import RSPSOStriker
-    from robosoccer.files import POLICY_DIR
+    from robosoccer.files import kick_model_path
     from robosoccer.rules.kick_model import KickModel
 
-    return RSPSOStriker(KickModel.load(POLICY_DIR / "kick_model.json"))
+    return RSPSOStriker(KickModel.load(kick_model_path(env.kick_controller, env.learned_kick)))
 
 
 def _striker_q(env: DuelEnv, agent: str) -> Policy:
@@ -72,7 +72,7 @@ POLICIES: dict[str, PolicyEntry] = {
         _rspso_striker,
         "skill",
         (STRIKER,),
-        "aims with RSPSO at the point the keeper reaches last (policies/kick_model.json)",
+        "aims with RSPSO at the point the keeper reaches last, with the env's kick and its kick model",
     ),
     "striker_q": PolicyEntry(
         _striker_q,

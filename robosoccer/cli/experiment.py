@@ -8,9 +8,19 @@ from __future__ import annotations
 
 import argparse
 import importlib
+from pathlib import Path
 from typing import NamedTuple
 
-from robosoccer.cli.common import Commands, add_set, load, positive_int
+from robosoccer.cli.common import Commands, add_set, check, load, positive_int
+from robosoccer.files import write_atomically
+
+
+class Option(NamedTuple):
+    """A flag that sets one top-level config value (as ``--set key=value`` would)."""
+
+    flag: str
+    key: str
+    help: str
 
 
 class Experiment(NamedTuple):
@@ -19,6 +29,9 @@ class Experiment(NamedTuple):
     runner: str  # the module's run function: run(config, out, workers, progress=, command=) -> report path
     help: str
     description: str
+    options: tuple[Option, ...] = ()
+    json: bool = False  # --json FILE copies the report's results.json there
+    out: str = ""  # the default --out's name under reports/, if not the experiment's
 
 
 EXPERIMENTS = {
@@ -49,6 +62,18 @@ EXPERIMENTS = {
         "and pyswarms' GlobalBestPSO at equal budgets on test functions and on the aiming objective. "
         "Writes report.md and success_rate.png into --out; resumable.",
     ),
+    "kick_compare": Experiment(
+        "KickCompareConfig",
+        "robosoccer.train.kick_compare",
+        "run_kick_compare",
+        help="the learned kick against the scripted one on an empty goal (seed 002)",
+        description="Both kicks from the penalty mark and from the centre spot with seeded start and ball noise, "
+        "the same for both, and a power sweep: falls, ball speed, direction error, goal rates. Writes report.md, "
+        "results.json and the figures into --out; resumable.",
+        options=(Option("--trials", "trials", "trials per kick and spot (default: the config's, 100)"),),
+        json=True,
+        out="kick_comparison",
+    ),
 }
 
 
@@ -58,17 +83,24 @@ def add_commands(commands: Commands) -> None:
     for name, spec in EXPERIMENTS.items():
         command = which.add_parser(name, help=spec.help, description=spec.description)
         command.add_argument("--config", default=f"configs/{name}.yaml", help=f"YAML file ({spec.model})")
-        command.add_argument("--out", default=f"reports/{name}", help=f"output directory (default reports/{name})")
+        out = f"reports/{spec.out or name}"
+        command.add_argument("--out", default=out, help=f"output directory (default {out})")
         command.add_argument("--workers", type=positive_int, default=1, help="worker processes (default 1)")
         command.add_argument("--no-progress", action="store_true", help="no progress bar")
+        for option in spec.options:
+            command.add_argument(option.flag, type=positive_int, dest=option.key, help=option.help)
+        if spec.json:
+            command.add_argument("--json", help="also write the results (results.json) to this file")
         add_set(command)
         command.set_defaults(handler=experiment_command)
 
 
 def experiment_command_line(args: argparse.Namespace) -> str:
     """The command line as a report quotes it, --set overrides included."""
+    options = EXPERIMENTS[args.which].options
     return (
         f"robosoccer experiment {args.which} --config {args.config} --out {args.out} --workers {args.workers}"
+        + "".join(f" {o.flag} {getattr(args, o.key)}" for o in options if getattr(args, o.key) is not None)
         + "".join(f" --set {item}" for item in args.set)
     )
 
@@ -78,7 +110,13 @@ def experiment_command(args: argparse.Namespace) -> int:
 
     spec = EXPERIMENTS[args.which]
     config = load(args.config, getattr(models, spec.model), args.set)
+    flags = {o.key: getattr(args, o.key) for o in spec.options if getattr(args, o.key) is not None}
+    if flags:
+        config = check(type(config), {**config.model_dump(mode="json"), **flags})
     run = getattr(importlib.import_module(spec.module), spec.runner)
     report = run(config, args.out, args.workers, progress=not args.no_progress, command=experiment_command_line(args))
     print(f"report: {report}")
+    if spec.json and args.json:
+        write_atomically(args.json, (Path(report).parent / "results.json").read_bytes())
+        print(f"results: {args.json}")
     return 0

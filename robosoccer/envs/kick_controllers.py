@@ -1,29 +1,36 @@
 """The striker's kick controllers, chosen once by the env's ``kick_controller``: ``scripted`` (the
-``kick_left`` motion at the set-up's power) or ``learned`` (a trained ``kick_q`` table).
+``kick_left`` motion at the set-up's power) or ``learned`` (a trained kick, the policy ``learned_kick``).
 
-Both keep one protocol: ``start(targets, power, seed)`` when the striker stands at its approach pose,
+All keep one protocol: ``start(targets, power, seed)`` when the striker stands at its approach pose,
 then ``step(robot)`` for the joint targets of each control step until ``done``; ``ball_offset`` is
 where the ball must lie, (forward, left) of the torso, or None for kick_left's own spot.
 
-The learned kick plays what ``robosoccer/Kick-v0`` trained it on, with that env's settings from the
-policy's card: the first ``balance_keyframes`` keyframes of kick_left (the weight onto the right foot),
-then ``learner_steps`` decisions at ``decision_hz``, each reading the left leg's five measured angles
-into buckets, picking the greedy supported move for (buckets, t) and adding it to the commanded angles;
-then the targets hold. A state the table never saw has all moves tied and one is drawn at random from
-a Generator seeded at ``start`` (so a replay is repeatable). It was learned at full power and does not
-use ``power``. The robot stands where the kick was learned relative to the ball: ``ball_offset`` from
-the card's ``robot_behind_m`` and ``robot_right_m``.
+A learned kick's card says which kind it is:
+- ``kick_ps`` (the default, ``KeyframeKickController``): keyframes found by policy search in Kick-v0's
+  ``targets`` variant; power in [0, 1] is its input.
+- ``kick_q`` (``LearnedKick``): Claes 2009's Q-table, which plays what ``robosoccer/Kick-v0`` trained
+  it on, with that env's settings from the card: the first ``balance_keyframes`` keyframes of kick_left
+  (the weight onto the right foot), then ``learner_steps`` decisions at ``decision_hz``, each reading
+  the left leg's five measured angles into buckets, picking the greedy supported move for (buckets, t)
+  and adding it to the commanded angles; then the targets hold. A state the table never saw has all
+  moves tied and one is drawn at random from a Generator seeded at ``start`` (so a replay is
+  repeatable). It was learned at full power and does not use ``power``.
+Both learned kicks stand where they were learned relative to the ball: ``ball_offset`` from the card's
+``robot_behind_m`` and ``robot_right_m``.
 """
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Protocol
 
 import numpy as np
 
 from robosoccer.envs.kick_scene import LEG, balance_motion
-from robosoccer.files import POLICY_DIR, PolicyFileError
+from robosoccer.files import PolicyFileError, card_path, learned_kick_path
+from robosoccer.learning.kick_keyframes import POLICY as KEYFRAME_POLICY
+from robosoccer.learning.kick_keyframes import LoadedKick, load_keyframe_kick, validated_power
 from robosoccer.learning.kick_mdp import KICK_ACTIONS, JointBuckets
 from robosoccer.learning.kick_q import KickLearner
 from robosoccer.sim.joints import ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
@@ -31,6 +38,8 @@ from robosoccer.sim.motions import MotionPlayer
 from robosoccer.sim.nao import Nao
 from robosoccer.sim.skills.kick import build_kick
 from robosoccer.spec.actions import KICK_CONTROLLERS
+
+DEFAULT_LEARNED_KICK = "kick_ps"
 
 
 class KickController(Protocol):
@@ -66,20 +75,92 @@ class ScriptedKick:
         return self.player.step(self.dt)
 
 
-def make_kick_controller(name: str, control_dt_s: float, learned_kick: str = "kick_q") -> KickController:
-    """``learned_kick``: the learned kick's policy name or ``.npz`` path."""
+def make_kick_controller(name: str, control_dt_s: float, learned_kick: str = DEFAULT_LEARNED_KICK) -> KickController:
+    """``learned_kick``: the learned kick's policy name or ``.npz`` path; its card says which kind it is
+    (``kick_ps`` keyframes or a ``kick_q`` table)."""
     if name == "scripted":
         return ScriptedKick(control_dt_s)
     if name == "learned":
-        return LearnedKick.load(learned_kick, control_dt_s)
+        path = learned_kick_path(learned_kick)
+        if not path.exists():
+            raise PolicyFileError(f"{path}: no such learned kick (train one with `robosoccer train kick_ps`)")
+        kind = read_card_policy(path)
+        if kind == KEYFRAME_POLICY:
+            return KeyframeKickController(load_keyframe_kick(path), control_dt_s)
+        if kind == KickLearner.name:
+            return LearnedKick.load(str(path), control_dt_s)
+        raise PolicyFileError(
+            f"{card_path(path)}: policy {kind!r} is not a kick ({KEYFRAME_POLICY} or {KickLearner.name})"
+        )
     raise ValueError(f"kick_controller must be one of {KICK_CONTROLLERS}, got {name!r}")
 
 
-def learned_kick_path(name_or_path: str) -> Path:
-    """A policy name in ``policies/`` (``kick_q``) or a path to a ``.npz`` file."""
-    if name_or_path.endswith(".npz"):
-        return Path(name_or_path)
-    return POLICY_DIR / f"{name_or_path}.npz"
+def read_card_policy(path: Path) -> object:
+    """The ``policy`` a card names (without checking it: the loader does)."""
+    try:
+        card = json.loads(card_path(path).read_text())
+    except FileNotFoundError:
+        raise PolicyFileError(
+            f"{card_path(path)}: the policy's card is missing (it is written beside the weights)"
+        ) from None
+    except (OSError, ValueError) as error:
+        raise PolicyFileError(f"{card_path(path)}: not a readable policy card ({error})") from None
+    return card.get("policy") if isinstance(card, dict) else None
+
+
+class KeyframeKickController:
+    """A ``kick_ps`` keyframe kick, played as it was found in Kick-v0's ``targets`` variant: the balance
+    keyframes of kick_left, then at each of ``learner_steps`` decisions (``decision_hz``) the leg's
+    commanded angles at the take-over plus the keyframes' offsets at the decision's end, at the set-up's
+    power; then the targets hold."""
+
+    name: str = "learned"
+
+    def __init__(self, loaded: LoadedKick, control_dt_s: float) -> None:
+        env = loaded.env
+        control_hz = round(1.0 / control_dt_s)
+        if control_hz % env.decision_hz:
+            raise PolicyFileError(
+                f"the learned kick decides at {env.decision_hz} Hz, which must divide the env's control rate "
+                f"({control_hz} Hz)"
+            )
+        self.kick = loaded.kick
+        self.card = loaded.card
+        self.dt = control_dt_s
+        self.every = control_hz // env.decision_hz
+        self.decision_dt = 1.0 / env.decision_hz
+        self.steps = env.learner_steps
+        self.balance = balance_motion(env.balance_keyframes)
+        self.ball_offset: tuple[float, float] | None = (env.robot_behind_m, env.robot_right_m)
+        self.player = MotionPlayer()
+        self.power = 1.0
+        self.cycle = 0
+        self.t = 0
+        self.start_leg = np.zeros(len(LEG))
+
+    def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None:
+        self.power = validated_power(power)
+        self.player.start(self.balance, targets)
+        self.targets = np.asarray(targets, dtype=np.float64).copy()
+        self.cycle = 0
+        self.t = 0
+
+    @property
+    def done(self) -> bool:
+        return self.player.done and self.t >= self.steps
+
+    def step(self, robot: Nao) -> np.ndarray:
+        if not self.player.done:
+            self.targets = self.player.step(self.dt)
+            if self.player.done:
+                self.start_leg = self.targets[LEG].copy()
+            return self.targets
+        if self.t < self.steps and self.cycle % self.every == 0:
+            offsets = self.kick.offsets(self.power, (self.t + 1) * self.decision_dt)
+            self.targets[LEG] = np.clip(self.start_leg + offsets, ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG])
+            self.t += 1
+        self.cycle += 1
+        return self.targets
 
 
 class LearnedKick:

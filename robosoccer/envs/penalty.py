@@ -97,6 +97,8 @@ class PenaltyEnv(OwnsPhysicsWorld, ParallelEnv):
         self.agents: list[str] = []
         self.substeps = PHYSICS_HZ // settings.control_hz
         self.control_dt_s = 1.0 / settings.control_hz
+        self.kick_controller = settings.kick_controller
+        self.learned_kick = settings.learned_kick
         self._observation_space = observation_space()
         self.mode = make_action_mode(self.action_mode)  # the action mode as an object; action_mode its name
         self.state_space = state_space()

@@ -11,9 +11,9 @@ Striker (``Box(3)``: aim, height, power, each in [-1, 1] or [0, 1]): only the ac
 counts, it is the set-up of a set piece. ``aim`` picks the target across the goal mouth (-1 the post at
 -y, +1 the post at +y), ``power`` the kick's power. The referee then places the striker at the matching
 approach pose behind the ball (the ball at its left foot, the robot facing the target) and it kicks
-with the kick controller chosen by ``kick_controller``: ``scripted`` (the ``kick_left`` skill) or
-``learned`` (a trained ``kick_q`` table replayed greedily, ``envs.kick_controllers``; the striker then stands
-where that kick was learned relative to the ball, and ``power`` is not used).
+with the kick controller chosen by ``kick_controller``: ``learned`` (the trained kick ``learned_kick``,
+``envs.kick_controllers``; the striker then stands where that kick was learned relative to the ball) or
+``scripted`` (the ``kick_left`` skill). Both take ``power``, except Claes 2009's ``kick_q`` table.
 ``height`` is the requested shot height as a fraction of the crossbar; the scripted kick plays ground
 shots and does not use it (recorded in infos as requested, so a kick controller that can lift the
 ball can). After the kick the striker holds the ready pose and its actions are ignored.

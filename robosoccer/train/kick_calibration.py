@@ -1,10 +1,11 @@
-"""Calibrate the kick model (``rules.kick_model``) from simulated kicks on the skill bench.
+"""Calibrate the kick model (``rules.kick_model``) of a kick controller from simulated kicks.
 
-Each kick: the robot at the origin facing +x in the ready pose (0.02 rad of seeded noise per joint),
-the ball where kick_left expects it shifted ``foot_offset_m`` to the robot's left, kick_left at the
-given power, then the ball watched until it stops (the skill's settle time). Recorded: the ball's
-deviation from the heading (deg, + to the left) and its top speed. Seeds: kick ``k`` of a calibration
-uses ``episode_seed(seed, k)``.
+Each kick: the ball on the penalty mark, the robot facing the goal's centre where the controller wants
+the ball (the learned kick: its card's offsets; the scripted one: kick_left's spot) but with the ball
+``foot_offset_m`` further to its left, in the ready pose with 0.02 rad of seeded noise per joint; the
+kick at the given power, then the robot holds still and the ball rolls to the referee's call
+(``train.kick_compare.play_trial``). Recorded: the ball's deviation from the robot's heading (deg, + to
+its left) and its top speed. Seeds: kick ``k`` of a calibration uses ``episode_seed(seed, k)``.
 """
 
 from __future__ import annotations
@@ -14,11 +15,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robosoccer.config import KickEnvConfig
+from robosoccer.envs.kick_controllers import DEFAULT_LEARNED_KICK, make_kick_controller
+from robosoccer.envs.kick_scene import BALANCE_HZ, KickScene
 from robosoccer.rules.kick_model import KickModel
-from robosoccer.sim.skills.base import SkillBench
 from robosoccer.sim.skills.kick import ball_position_for_kick
-from robosoccer.sim.skills.registry import SKILLS
 from robosoccer.train.drill import episode_seed
+from robosoccer.train.kick_compare import play_trial
 
 POSE_NOISE_RAD = 0.02
 
@@ -33,44 +36,47 @@ class CalibrationKick:
     fell: bool
 
 
-def kick_once(bench: SkillBench, foot_offset_m: float, power: float, seed: int) -> CalibrationKick:
-    forward, left = ball_position_for_kick("left")
-    bench.reset(np.random.default_rng(seed), pose_noise_rad=POSE_NOISE_RAD, ball_xy=(forward, left + foot_offset_m))
-    trace = bench.run(SKILLS["kick_left"], power=power)
-    start, path = np.asarray(trace.ball_xyz[0][:2]), np.asarray([p[:2] for p in trace.ball_xyz])
-    travel = path[-1] - start
-    steps = np.linalg.norm(np.diff(path, axis=0), axis=1) * bench.CONTROL_HZ
-    heading = float(trace.torso_rpy[0][2])
-    deviation = math.degrees(math.remainder(math.atan2(travel[1], travel[0]) - heading, 2 * math.pi))
-    return CalibrationKick(
-        foot_offset_m,
-        power,
-        deviation,
-        float(steps.max()) if len(steps) else 0.0,
-        float(np.hypot(*travel)),
-        trace.fell(),
-    )
-
-
 def calibrate(
     offsets_m=(-0.02, -0.01, 0.0, 0.01, 0.02),
     powers=(0.4, 0.7, 1.0),
     repeats: int = 3,
     seed: int = 2020,
     progress: bool = False,
+    controller: str = "scripted",
+    learned_kick: str = DEFAULT_LEARNED_KICK,
 ) -> tuple[KickModel, list[CalibrationKick]]:
     """Kick every (offset, power) ``repeats`` times and fit the model to the kicks that moved the ball
     at least 0.2 m without a fall."""
     from tqdm import tqdm
 
+    kick = make_kick_controller(controller, 1.0 / BALANCE_HZ, learned_kick)
+    behind, right = kick.ball_offset or ball_position_for_kick("left")
+    scenes = {
+        offset: KickScene(
+            KickEnvConfig(
+                ball_spot="penalty_mark",
+                robot_behind_m=behind,
+                robot_right_m=right + offset,
+                pose_noise_rad=POSE_NOISE_RAD,
+            )
+        )
+        for offset in offsets_m
+    }
     plan = [(o, p) for o in offsets_m for p in powers for _ in range(repeats)]
-    bench = SkillBench()
     kicks = []
     try:
         for k, (offset, power) in enumerate(tqdm(plan, desc="calibration kicks", disable=not progress)):
-            kicks.append(kick_once(bench, offset, power, episode_seed(seed, k)))
+            scene = scenes[offset]
+            fell, _ = play_trial(scene, kick, power, episode_seed(seed, k))
+            travel = scene.ball.position()[:2] - np.array(scene.ball_placed_xy)
+            heading = math.pi  # the robot faces the goal at -x
+            deviation = math.degrees(math.remainder(math.atan2(travel[1], travel[0]) - heading, 2 * math.pi))
+            kicks.append(
+                CalibrationKick(offset, power, deviation, scene.ball_top_speed_mps, float(np.hypot(*travel)), fell)
+            )
     finally:
-        bench.close()
+        for scene in scenes.values():
+            scene.close()
     good = [k for k in kicks if k.distance_m >= 0.2 and not k.fell]
     model = KickModel.fit(
         [k.foot_offset_m for k in good],
