@@ -181,3 +181,18 @@ def test_a_search_with_another_config_in_the_same_directory_is_refused(tmp_path)
     )
     with pytest.raises(ValueError, match="another config"):
         search_kick(config, tmp_path / "run", progress=False)
+
+
+def test_a_kicks_stance_turns_the_approach_pose_and_keeps_the_ball_at_the_foot():
+    import math
+
+    from robosoccer.rules.set_piece import approach_pose_to
+
+    ball = np.array([-2.0, 0.3])
+    straight = approach_pose_to(ball, 0.5, (0.153, 0.049))
+    turned = approach_pose_to(ball, 0.5, (0.153, 0.049), heading_offset_rad=math.radians(-4.0))
+    assert turned[2] == pytest.approx(straight[2] - math.radians(4.0))
+    for x, y, yaw in (straight, turned):  # the ball in the robot's frame stays where the kick wants it
+        dx, dy = ball[0] - x, ball[1] - y
+        forward, left = math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy
+        assert (forward, left) == pytest.approx((0.153, 0.049))

@@ -209,6 +209,7 @@ def test_every_shipped_config_validates_with_its_model():
         "kick_policy": models.KickTrainConfig,
         "kick_ps": models.KickSearchConfig,
         "kick_compare": models.KickCompareConfig,
+        "duels": models.DuelsConfig,
         "fossel2010": models.Fossel2010Config,
         "fossel2010_small": models.Fossel2010Config,
         "claes2009": models.Claes2009Config,

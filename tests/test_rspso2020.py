@@ -122,3 +122,30 @@ def test_reports_name_the_commits_their_invocations_ran_at(tmp_path):
     timings = record_timing(tmp_path, {"workers": 1, "duels": 2, "wall_s": 1.0})
     assert timings[-1]["commit"] == commit and made_at(timings) == f"commit {commit}"
     assert made_at([{"commit": "abc1234"}, {"commit": "def5678"}, {}]) == "commits abc1234, def5678, not recorded"
+
+
+@pytest.mark.slow
+def test_the_duels_experiment_tables_every_pairing_and_resumes(tmp_path, monkeypatch):
+    import json
+
+    from robosoccer.config import DuelsConfig
+    from robosoccer.train import duels
+    from robosoccer.train.duels import run_duels
+
+    config = DuelsConfig(strikers=["rspso_striker", "striker_scripted"], keepers=["keeper_rules"], duels=2, seed=3)
+    report = run_duels(config, tmp_path / "duels", progress=False)
+    results = json.loads((tmp_path / "duels" / "results.json").read_text())
+    pairing = results["pairings"]["rspso_striker-keeper_rules"]
+    assert pairing["duels"] == 2 and sum(pairing["counts"].values()) == 2
+    assert pairing["goal_interval"][0] <= pairing["goal_rate"] <= pairing["goal_interval"][1]
+    (comparison,) = results["comparisons"]
+    assert comparison["keeper"] == "keeper_rules" and 0.0 <= comparison["mcnemar_p"] <= 1.0
+    assert "| rspso_striker | keeper_rules |" in report.read_text()
+
+    def must_not_play(pairing):
+        raise AssertionError(f"{pairing.name} was played again")
+
+    monkeypatch.setattr(duels, "play_pairing", must_not_play)
+    assert run_duels(config, tmp_path / "duels", progress=False).read_text() == report.read_text()
+    with pytest.raises(ValueError, match="must not repeat"):
+        DuelsConfig(keepers=["keeper_rules", "keeper_rules"])

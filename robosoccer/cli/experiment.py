@@ -74,6 +74,17 @@ EXPERIMENTS = {
         json=True,
         out="kick_comparison",
     ),
+    "duels": Experiment(
+        "DuelsConfig",
+        "robosoccer.train.duels",
+        "run_duels",
+        help="every striker against every keeper over the same seeds, with intervals and paired tests",
+        description="One match per striker and keeper on the same seeds; goal and save rates with 95% Wilson "
+        "intervals, and the strikers compared per keeper by an exact McNemar test. Writes report.md and "
+        "results.json into --out; resumable (a finished pairing is kept).",
+        options=(Option("--duels", "duels", "duels per pairing (default: the config's, 100)"),),
+        json=True,
+    ),
 }
 
 

@@ -7,6 +7,7 @@ package; import them from here.
 
 from robosoccer.config.base import ConfigError, Range, StrictModel, apply_overrides, load_yaml, validate
 from robosoccer.config.claes2009 import Claes2009Config
+from robosoccer.config.duels import DuelsConfig
 from robosoccer.config.env import (
     CameraPerceptionConfig,
     NoisyPerceptionConfig,
@@ -62,6 +63,7 @@ __all__ = [
     "SkillDuelModel",
     # the keeper
     "DQNConfig",
+    "DuelsConfig",
     "FosselStateConfig",
     "KeeperRulesConfig",
     "KeeperTrainConfig",

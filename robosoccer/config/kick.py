@@ -48,6 +48,9 @@ class KickEnvConfig(StrictModel):
     ball_spot: Literal["centre", "penalty_mark"] = Field("centre", description="the paper: the centre spot")
     robot_behind_m: float = Field(0.153, ge=0.05, le=0.4)
     robot_right_m: float = Field(0.049, ge=-0.2, le=0.2)
+    robot_yaw_offset_deg: float = Field(
+        0.0, ge=-15, le=15, description="the robot's heading from facing the goal's centre (+: turned left)"
+    )
     balance_keyframes: int = Field(2, ge=1, le=3, description="keyframes of kick_left played before the learner")
     buckets: int = Field(10, ge=2, le=64, description="equal buckets per joint range (n in the paper)")
     decision_hz: int = Field(30, ge=1, le=PHYSICS_HZ, description=f"learner decisions per second; divides {PHYSICS_HZ}")

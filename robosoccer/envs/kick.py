@@ -169,6 +169,15 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
         wanted = self.goal_centre - np.array(self.scene.ball_placed_xy)
         return max(0.0, exact.dot(direction, wanted) / (exact.norm(direction) * exact.norm(wanted)))
 
+    def _direction_error_deg(self, travel: np.ndarray) -> float:
+        """The signed angle (deg, + counter-clockwise) from the line to the goal's centre to the ball's
+        travel; 0 for a ball that did not move."""
+        if np.hypot(*travel) < 0.01:
+            return 0.0
+        wanted = self.goal_centre - np.array(self.scene.ball_placed_xy)
+        angle = math.atan2(travel[1], travel[0]) - math.atan2(wanted[1], wanted[0])
+        return math.degrees(math.remainder(angle, 2 * math.pi))
+
     def _shot_value(self, direction: np.ndarray) -> float:
         speed = self.scene.ball_top_speed_mps
         if self.wanted_speed_mps is not None:
@@ -209,6 +218,7 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
             info["outcome"] = outcome
             info["ball_distance_m"] = float(np.hypot(*travel))
             info["straightness"] = self._straightness(travel) if np.hypot(*travel) >= 0.01 else 0.0
+            info["direction_error_deg"] = self._direction_error_deg(travel)
         return info
 
     def _validated_targets(self, action) -> np.ndarray:

@@ -16,12 +16,14 @@ A learned kick's card says which kind it is:
   moves tied and one is drawn at random from a Generator seeded at ``start`` (so a replay is
   repeatable). It was learned at full power and does not use ``power``.
 Both learned kicks stand where they were learned relative to the ball: ``ball_offset`` from the card's
-``robot_behind_m`` and ``robot_right_m``.
+``robot_behind_m`` and ``robot_right_m``; a ``kick_ps`` card's ``stance_yaw_deg`` (``heading_offset_rad``)
+turns the robot from the aimed point by what cancels its kick's mean direction error.
 """
 
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Protocol
 
@@ -45,6 +47,7 @@ DEFAULT_LEARNED_KICK = "kick_ps"
 class KickController(Protocol):
     name: str  # one of spec.actions.KICK_CONTROLLERS
     ball_offset: tuple[float, float] | None
+    heading_offset_rad: float  # the robot faces this far (+: left) from the aimed point
 
     def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None: ...
 
@@ -59,6 +62,7 @@ class ScriptedKick:
 
     name: str = "scripted"
     ball_offset: tuple[float, float] | None = None
+    heading_offset_rad: float = 0.0
 
     def __init__(self, control_dt_s: float) -> None:
         self.dt = control_dt_s
@@ -132,6 +136,7 @@ class KeyframeKickController:
         self.steps = env.learner_steps
         self.balance = balance_motion(env.balance_keyframes)
         self.ball_offset: tuple[float, float] | None = (env.robot_behind_m, env.robot_right_m)
+        self.heading_offset_rad = math.radians(float(loaded.card.get("stance_yaw_deg", 0.0)))
         self.player = MotionPlayer()
         self.power = 1.0
         self.cycle = 0
@@ -165,6 +170,7 @@ class KeyframeKickController:
 
 class LearnedKick:
     name: str = "learned"
+    heading_offset_rad: float = 0.0
 
     def __init__(self, learner: KickLearner, control_dt_s: float) -> None:
         env = learner.env_settings

@@ -68,8 +68,9 @@ class KickScene(OwnsPhysicsWorld):
         self.ball = Ball(self.client)
         self.ball_start_xy = ball_spot_xy(config.ball_spot)
         self.ball_placed_xy = self.ball_start_xy  # where this episode's ball was put (the spot, or near it)
-        self.robot_xy = robot_start(self.ball_start_xy, config.robot_behind_m, config.robot_right_m)
-        self.robot = Nao(self.client, self.field.ground_id, position=(*self.robot_xy, 0.0), yaw_rad=math.pi)
+        self.robot_yaw = math.pi + math.radians(config.robot_yaw_offset_deg)  # facing the goal, turned by the offset
+        self.robot_xy = robot_start(self.ball_start_xy, config.robot_behind_m, config.robot_right_m, self.robot_yaw)
+        self.robot = Nao(self.client, self.field.ground_id, position=(*self.robot_xy, 0.0), yaw_rad=self.robot_yaw)
         self.referee = Referee(self.field.goal, config.referee)
         self._loaded = self.client.saveState()
         self._balanced: tuple[int, np.ndarray, np.ndarray] | None = None
@@ -120,7 +121,7 @@ class KickScene(OwnsPhysicsWorld):
         self.client.restoreState(stateId=self._loaded)
         self.robot.set_asleep(False)
         pose = STAND_POSE_ARRAY + (rng.uniform(-noise, noise, STAND_POSE_ARRAY.shape) if noise else 0.0)
-        self.robot.reset((*self.robot_xy, 0.0), math.pi, pose)
+        self.robot.reset((*self.robot_xy, 0.0), self.robot_yaw, pose)
         self.ball_placed_xy = self.ball_start_xy
         self.ball.reset(self._ball_xyz(rng) if ball_noise else (*self.ball_start_xy, BALL_RADIUS_M))
         self.client.performCollisionDetection()

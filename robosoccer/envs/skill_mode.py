@@ -151,7 +151,7 @@ class StrikerSetPiece:
                 raise ValueError("the striker's set-up step needs the ball's position")
             aim, height, power = (float(v) for v in setup)
             self.setup = {"aim": aim, "height": height, "power": power}
-            x, y, yaw = approach_pose(ball_xy, aim, self.kick.ball_offset)
+            x, y, yaw = approach_pose(ball_xy, aim, self.kick.ball_offset, self.kick.heading_offset_rad)
             self.robot.reset((x, y, 0.0), yaw, self.targets)
             self.kick.start(self.targets, power)
         if not self.kick.done:

@@ -18,14 +18,19 @@ def aim_target_y(aim: float) -> float:
 
 
 def approach_pose_to(
-    ball_xy: np.ndarray, target_y: float, ball_offset: tuple[float, float] | None = None
+    ball_xy: np.ndarray,
+    target_y: float,
+    ball_offset: tuple[float, float] | None = None,
+    heading_offset_rad: float = 0.0,
 ) -> tuple[float, float, float]:
     """Where the striker stands, (x, y, yaw), to kick the ball towards (GOAL_LINE_X_M, target_y) with its
     left foot. The ball lies at ``ball_offset`` (forward, left) in its frame, by default where kick_left
-    expects it."""
+    expects it; the robot faces ``heading_offset_rad`` (+: left) from the target (a kick's stance)."""
     bx, by = float(ball_xy[0]), float(ball_xy[1])
     # math's functions, not numpy's array kernels (numpy picks those by the CPU: AVX-512 ones differ)
     yaw = math.atan2(target_y - by, GOAL_LINE_X_M - bx)
+    if heading_offset_rad:
+        yaw += heading_offset_rad
     ball_forward, ball_left = ball_offset or ball_position_for_kick("left")
     c, s = math.cos(yaw), math.sin(yaw)
     # The ball lies at (ball_forward, ball_left) in the robot's frame: solve for the torso position.
@@ -33,10 +38,10 @@ def approach_pose_to(
 
 
 def approach_pose(
-    ball_xy: np.ndarray, aim: float, ball_offset: tuple[float, float] | None = None
+    ball_xy: np.ndarray, aim: float, ball_offset: tuple[float, float] | None = None, heading_offset_rad: float = 0.0
 ) -> tuple[float, float, float]:
     """The approach pose for an aim in [-1, 1]."""
-    return approach_pose_to(ball_xy, aim_target_y(aim), ball_offset)
+    return approach_pose_to(ball_xy, aim_target_y(aim), ball_offset, heading_offset_rad)
 
 
 def approach_torso_x(ball_xy: np.ndarray, target_y: np.ndarray | float) -> np.ndarray:

@@ -57,6 +57,7 @@ def calibrate(
                 ball_spot="penalty_mark",
                 robot_behind_m=behind,
                 robot_right_m=right + offset,
+                robot_yaw_offset_deg=math.degrees(kick.heading_offset_rad),
                 pose_noise_rad=POSE_NOISE_RAD,
             )
         )
@@ -69,7 +70,7 @@ def calibrate(
             scene = scenes[offset]
             fell, _ = play_trial(scene, kick, power, episode_seed(seed, k))
             travel = scene.ball.position()[:2] - np.array(scene.ball_placed_xy)
-            heading = math.pi  # the robot faces the goal at -x
+            heading = scene.robot_yaw  # the robot faces the goal at -x, turned by the kick's stance
             deviation = math.degrees(math.remainder(math.atan2(travel[1], travel[0]) - heading, 2 * math.pi))
             kicks.append(
                 CalibrationKick(offset, power, deviation, scene.ball_top_speed_mps, float(np.hypot(*travel)), fell)

@@ -1,9 +1,10 @@
 """``robosoccer experiment kick_compare``: the learned kick against the scripted one on an empty goal.
 
 Each trial puts the ball on a spot (the penalty mark, then the centre spot: Claes 2009's test) moved by
-up to ``ball_noise_m`` along x and y, and the robot facing the goal's centre where its kick wants the
-ball (the learned kick: its card's offsets; the scripted one: kick_left's own spot), in the ready
-pose with up to ``pose_noise_rad`` of noise per joint. Trial ``i`` draws the same noise for both kicks
+up to ``ball_noise_m`` along x and y, and the robot where its kick wants the ball (the learned kick:
+its card's offsets; the scripted one: kick_left's own spot) facing the goal's centre (turned by the
+learned kick's stance, its card's ``stance_yaw_deg``), in the ready pose with up to ``pose_noise_rad``
+of noise per joint. Trial ``i`` draws the same noise for both kicks
 (common random numbers). The kick plays at full power, the robot then holds still for ``hold_s`` (a
 fall then counts) and the ball rolls until the referee decides: goal, wide or short (``timeout``
 after ``roll_max_s``). The power sweep plays both kicks from the mark at each of ``powers``.
@@ -68,6 +69,7 @@ def _scene(config: KickCompareConfig, kick: KickController, spot: str) -> KickSc
         pose_noise_rad=config.pose_noise_rad,
         ball_noise_m=config.ball_noise_m,
         hold_s=config.hold_s,
+        robot_yaw_offset_deg=math.degrees(kick.heading_offset_rad),
     )
     return KickScene(env)
 

@@ -12,7 +12,8 @@ random numbers, so candidates differ by what they do, not by their luck), and re
 spread to the ``elite`` best (the new spread keeps ``sigma_keep`` of the old, so it shrinks slowly, and
 stays above ``sigma_floor`` of its start). After each stage the
 mean and the best candidate seen are replayed on ``validation_episodes`` starts of ``validation_seed``
-and the better one is kept.
+and the better one is kept. Last, the stance: the heading that cancels the finished kick's mean direction
+error over the validation starts at full power (``stance_yaw_deg`` in the card; the robot kicks from it).
 
 The run directory: ``progress.json`` (the search's state after the last finished generation, the
 Generator's included, so a rerun resumes exactly where it stopped), ``curve.csv`` (one row per
@@ -64,6 +65,7 @@ class KickPlay:
     top_speed_mps: float
     distance_m: float
     straightness: float
+    direction_error_deg: float  # signed, + counter-clockwise of the line to the goal's centre
 
     @property
     def fell(self) -> bool:
@@ -80,7 +82,14 @@ def play(env: KickEnv, kick: KeyframeKick, power: float, seed: int, wanted_speed
         offsets = kick.offsets(power, env.t * env.dt_s + env.dt_s)  # where the leg should be at the step's end
         _, reward, done, _, info = env.step(start + offsets)
         total += reward
-    return KickPlay(total, info["outcome"], info["ball_top_speed_mps"], info["ball_distance_m"], info["straightness"])
+    return KickPlay(
+        total,
+        info["outcome"],
+        info["ball_top_speed_mps"],
+        info["ball_distance_m"],
+        info["straightness"],
+        info["direction_error_deg"],
+    )
 
 
 @dataclass
@@ -98,6 +107,7 @@ class SearchState:
     episodes: int
     wall_s: float
     rng: dict[str, Any]
+    stance_yaw_deg: float | None = None  # measured once the search is done
 
 
 def _start_state(config: KickSearchConfig) -> SearchState:
@@ -197,6 +207,16 @@ class KickSearch:
             "goal_rate": float(np.mean([p.outcome == "goal" for p in plays])),
         }
 
+    def stance(self, kick: KeyframeKick) -> tuple[float, list[float]]:
+        """The heading that cancels the kick's mean direction error at full power on the validation
+        starts (a kick that pulls 4 degrees left is kicked from a robot turned 4 degrees right)."""
+        c = self.config
+        errors = [
+            play(self.env, kick, 1.0, episode_seed(c.validation_seed, j)).direction_error_deg
+            for j in range(c.validation_episodes)
+        ]
+        return -float(np.mean(errors)), errors
+
     def finish_stage(self, state: SearchState) -> dict[str, Any]:
         """Validate the mean and the best candidate; keep the better one as the stage's result."""
         checked = {name: self.validate(state, np.array(x)) for name, x in (("mean", state.mean), ("best", state.best))}
@@ -224,7 +244,7 @@ def _load(out: Path, config: KickSearchConfig) -> tuple[SearchState, list[dict[s
     if not path.exists():
         return _start_state(config), []
     saved = json.loads(path.read_text())
-    if saved["config"] != config.model_dump(mode="json"):
+    if KickSearchConfig.model_validate(saved["config"]) != config:  # a setting added since keeps its default
         raise ValueError(f"{path}: the run was started with another config; use a new --out or the same config")
     state = SearchState(**saved["state"])
     _trim_curve(out, state, config)
@@ -301,6 +321,13 @@ def search_kick(config: KickSearchConfig, out: str | Path, progress: bool = True
             _save(out, config, state, validations)  # a crash before this: the rerun trims the curve
             bar.update(1)
             bar.set_postfix(stage=row["stage"], elite=row["elite_return"], speed=row["elite_top_speed_mps"])
+        if state.stance_yaw_deg is None:
+            assert state.full is not None
+            state.stance_yaw_deg, errors = search.stance(KeyframeKick(bounded(state.full), bounded(state.mean)))
+            validations.append(
+                {"stage": "stance", "direction_errors_deg": errors, "stance_yaw_deg": state.stance_yaw_deg}
+            )
+            _save(out, config, state, validations)
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -315,6 +342,7 @@ def search_kick(config: KickSearchConfig, out: str | Path, progress: bool = True
         kick,
         out / "kick_ps.npz",
         config,
+        stance_yaw_deg=state.stance_yaw_deg,
         full_speed_mps=state.full_speed_mps,
         validations=validations,
         episodes=state.episodes,
