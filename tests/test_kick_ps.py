@@ -4,6 +4,7 @@ search (resumable) and the controller that plays it in the duel: power in, ball 
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,6 +20,8 @@ from robosoccer.learning.kick_keyframes import (
     save_keyframe_kick,
     still,
 )
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 def keyframes(seed: int) -> np.ndarray:
@@ -125,6 +128,22 @@ def test_the_wanted_speed_pays_a_shot_up_to_that_speed_and_takes_the_excess_off(
         env.scene.ball_top_speed_mps = 0.5
         under = env._shot_value(np.array([-1.0, 0.0]))
         assert over == pytest.approx(under) == pytest.approx(env.config.reward.speed_weight * 0.5)
+    finally:
+        env.close()
+
+
+def test_a_kick_told_how_hard_to_shoot_is_not_paid_the_goal_bonus():
+    from robosoccer.learning.kick_keyframes import load_keyframe_kick
+    from robosoccer.train.kick_search import play
+
+    shipped = load_keyframe_kick(REPO / "policies" / "kick_ps.npz")
+    env = KickEnv(shipped.env)
+    try:
+        free = play(env, shipped.kick, 1.0, seed=0)
+        told = play(env, shipped.kick, 1.0, seed=0, wanted_speed_mps=free.top_speed_mps)
+        assert free.outcome == told.outcome == "goal"  # the same kick from the same start
+        bonus = env.config.reward.goal_bonus
+        assert told.reward == pytest.approx(free.reward - bonus, abs=1e-6)  # the shot is paid the same
     finally:
         env.close()
 

@@ -20,8 +20,8 @@ foot (``kick_scene``), then the learner drives the left leg.
   the right sole's rectangle), ``unsupported``; ``shot`` once, on the step the kicked ball has left
   the foot (its top speed so far times straightness: the cosine of the angle between its velocity and
   the line to the goal's centre; with ``reset(options={"wanted_speed_mps": v})`` the speed is paid up
-  to v and the excess taken off again, ``v - |speed - v|``, so a kick told how hard to shoot is paid for
-  shooting that hard), so the learner is paid for the shot when it makes it, not 1-2 s later
+  to v and the excess taken off again, ``v - |speed - v|``, and no goal bonus is paid, so a kick told
+  how hard to shoot is paid for shooting that hard), so the learner is paid for the shot when it makes it, not 1-2 s later
   (a ball still touching the robot at the end is paid then, from its travel); at the end ``fall`` (the
   torso tilted past ``fall_tilt_deg``: the episode ends there) and ``goal``.
 - The episode terminates after T decisions plus ``hold_s`` of holding still and the ball's roll to
@@ -124,7 +124,8 @@ class KickEnv(OwnsPhysicsWorld, gymnasium.Env):
             if self._shot_paid is None and self.scene.referee.ball_played:
                 self._shot_paid = self._shot_value(self._travel())
                 terms["shot"] = self._shot_paid
-            terms["goal"] = reward_settings.goal_bonus if outcome == "goal" else 0.0
+            wanted_any = self.wanted_speed_mps is None  # a kick told how hard to shoot is not paid for the goal
+            terms["goal"] = reward_settings.goal_bonus if outcome == "goal" and wanted_any else 0.0
         self.done = outcome is not None
         angles = robot.joint_positions()[self.leg]
         info = self._info(angles, terms, supported, outcome)

@@ -233,6 +233,7 @@ class KickSearch:
             start = _start_state(self.config)
             state.stage, state.generation = "power", 0
             state.mean, state.sigma = list(state.full), start.sigma
+            state.rng = dict(np.random.default_rng([self.config.seed, 2]).bit_generator.state)  # the stage's own
             state.best, state.best_return = list(state.full), -math.inf
         else:
             state.stage, state.mean = "done", result.tolist()
