@@ -21,9 +21,9 @@ foot (``kick_scene``), then the learner drives the left leg.
   the foot (its top speed so far times straightness: the cosine of the angle between its velocity and
   the line to the goal's centre; with ``reset(options={"wanted_speed_mps": v})`` the speed is paid up
   to v and the excess taken off again, ``v - |speed - v|``, and no goal bonus is paid, so a kick told
-  how hard to shoot is paid for shooting that hard), so the learner is paid for the shot when it makes it, not 1-2 s later
-  (a ball still touching the robot at the end is paid then, from its travel); at the end ``fall`` (the
-  torso tilted past ``fall_tilt_deg``: the episode ends there) and ``goal``.
+  how hard to shoot is paid for shooting that hard), so the learner is paid for the shot when it
+  makes it, not 1-2 s later (a ball still touching the robot at the end is paid then, from its travel);
+  at the end ``fall`` (the torso tilted past ``fall_tilt_deg``: the episode ends there) and ``goal``.
 - The episode terminates after T decisions plus ``hold_s`` of holding still and the ball's roll to
   the referee's decision (goal, wide, short; ``timeout`` if it still rolls after ``roll_max_s``), or
   at a fall (outcome ``fallen``). ``infos["outcome"]`` and the shot's figures come with the last step.

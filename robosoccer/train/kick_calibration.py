@@ -4,8 +4,10 @@ Each kick: the ball on the penalty mark, the robot facing the goal's centre wher
 the ball (the learned kick: its card's offsets; the scripted one: kick_left's spot) but with the ball
 ``foot_offset_m`` further to its left, in the ready pose with 0.02 rad of seeded noise per joint; the
 kick at the given power, then the robot holds still and the ball rolls to the referee's call
-(``train.kick_compare.play_trial``). Recorded: the ball's deviation from the robot's heading (deg, + to
-its left) and its top speed. Seeds: kick ``k`` of a calibration uses ``episode_seed(seed, k)``.
+(``train.kick_compare.play_trial``). Recorded: the ball's deviation (deg, + to the left) from the line
+the robot aims along, the goal's direction (a learned kick's robot is turned from it by the kick's
+stance: that is part of the kick, as in the env's approach pose), and its top speed. Seeds: kick ``k``
+of a calibration uses ``episode_seed(seed, k)``.
 """
 
 from __future__ import annotations
@@ -70,7 +72,7 @@ def calibrate(
             scene = scenes[offset]
             fell, _ = play_trial(scene, kick, power, episode_seed(seed, k))
             travel = scene.ball.position()[:2] - np.array(scene.ball_placed_xy)
-            heading = scene.robot_yaw  # the robot faces the goal at -x, turned by the kick's stance
+            heading = math.pi  # the aimed line (-x); a kick's stance, the robot's turn from it, is part of the kick
             deviation = math.degrees(math.remainder(math.atan2(travel[1], travel[0]) - heading, 2 * math.pi))
             kicks.append(
                 CalibrationKick(offset, power, deviation, scene.ball_top_speed_mps, float(np.hypot(*travel)), fell)
