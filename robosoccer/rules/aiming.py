@@ -1,10 +1,12 @@
 """Where to shoot (seed 000, the RSPSO paper): the best point T in the goal mouth given the ball and
 the keeper, and the paper's objective for a shot direction. Geometry and the rolling law only.
 
-- The keeper needs ``KeeperReach.time_to(dy)`` to cover a lateral distance dy along its goal line: a
-  reaction time, then a dive covers up to ``dive_reach_m`` in ``dive_time_s``; farther than that it
-  must strafe the rest first at ``strafe_speed_mps``. The ball rolls there at the carpet's constant
-  deceleration (``rules.rolling``), so it needs longer than its distance over its start speed.
+- The keeper needs ``reach.time_to(dy)`` to cover a lateral distance dy along its goal line (+: to
+  +y). ``KeeperReach``: a reaction time, then a dive covers up to ``dive_reach_m`` in ``dive_time_s``;
+  farther than that it must strafe the rest first at ``strafe_speed_mps``. A measured keeper's model,
+  each side on its own, is ``rules.keeper_model.KeeperModel`` (whose prior is ``KeeperReach``). The
+  ball rolls there at the carpet's constant deceleration (``rules.rolling``), so it needs longer than
+  its distance over its start speed.
 - T is the point of the goal mouth with the most time to spare (keeper's time minus the ball's),
   kept inside the posts (where the whole ball is over the line: ``exit_y``, which matters for oblique
   shots from close in) by the ball's radius plus a margin that grows with the distance and the kick's
@@ -20,6 +22,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -27,6 +30,12 @@ from robosoccer.rules.rolling import arrival_time_s
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
 
 AWAY_VALUE = 1e6  # the objective of a direction at or past 90 degrees from T
+
+
+class Reach(Protocol):
+    def time_to(self, lateral_m: float) -> float:
+        """Seconds from the kick until the keeper covers ``lateral_m`` along its line (+: towards +y)."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -68,7 +77,7 @@ def best_target(
     keeper_y_m: float | None,
     ball_speed_mps: float,
     spread_deg: float,
-    reach: KeeperReach | None = None,
+    reach: Reach | None = None,
     candidates: int = 151,
     goal_line_x_m: float = GOAL_LINE_X_M,
     spread_sigmas: float = 1.5,
@@ -103,7 +112,7 @@ def target_points(
     ball_xy,
     keeper_y_m: float | None,
     spread_deg: float,
-    reach: KeeperReach | None = None,
+    reach: Reach | None = None,
     candidates: int = 151,
     goal_line_x_m: float = GOAL_LINE_X_M,
     spread_sigmas: float = 1.5,
