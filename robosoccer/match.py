@@ -90,10 +90,15 @@ def play_duel(
     env: PenaltyEnv, striker: Policy, keeper: Policy, seed: int, recorder=None, options: dict | None = None
 ) -> DuelResult:
     """One duel from ``reset(seed)`` to its outcome; the policies draw from their own seeded streams.
-    A policy with ``end_episode`` is given its final reward (a learner learns from it)."""
+    A policy with ``face`` is told its opponent's name first (``rspso_striker`` plans with that keeper's
+    model); one with ``end_duel`` is given its last observation and info (the outcome and the touches),
+    one with ``end_episode`` its final reward (a learner learns from it)."""
     started = time.perf_counter()
     if recorder is not None:
         recorder.label_next_duel(striker=_name(striker), keeper=_name(keeper))
+    for policy, opponent in ((striker, keeper), (keeper, striker)):
+        if hasattr(policy, "face"):
+            policy.face(_name(opponent))
     observations, infos = env.reset(seed=seed, options=options)
     policy_seeds = np.random.SeedSequence(seed).spawn(2)
     striker.reset(np.random.default_rng(policy_seeds[0]))
@@ -106,6 +111,8 @@ def play_duel(
             _note_decisions(recorder, policies, infos, actions)
         observations, rewards, _, _, infos = env.step(actions)
     for agent, policy in policies.items():
+        if hasattr(policy, "end_duel"):
+            policy.end_duel(observations[agent], infos[agent])
         if hasattr(policy, "end_episode"):
             policy.end_episode(float(rewards[agent]))
     last = infos[STRIKER]

@@ -82,3 +82,21 @@ def test_against_a_keeper_it_shoots_hard():
 
     _, power = striker.plan_for(np.array([PENALTY_MARK_X_M, 0.0]), 0.0)
     assert power > 0.95  # a faster ball leaves the keeper less time
+
+
+def test_it_plans_against_where_the_keepers_model_says_it_will_be_at_the_kick():
+    from dataclasses import replace
+
+    from robosoccer.rules.keeper_model import prior
+    from robosoccer.sim.field import PENALTY_MARK_X_M
+
+    ball = np.array([PENALTY_MARK_X_M, 0.0])
+    still = RSPSOStriker(STRAIGHT)
+    still.reset(np.random.default_rng(4))
+    assert still.plan_for(ball, 0.12)[0] < 0  # it stands at +y: shoot to -y
+    # a keeper that, seen at +0.12 at the set-up, may have drifted up to 0.45 m to -y by the kick
+    drifting = replace(prior(), drift_low_m=(0.0,) * 5 + (-0.45,))
+    wary = RSPSOStriker(STRAIGHT, keeper_model=drifting)
+    wary.reset(np.random.default_rng(4))
+    assert wary.plan_for(ball, 0.12)[0] > 0
+    assert wary.plan_for(ball, -0.12)[0] > 0  # from -0.12 it does not drift: shoot away from it, to +y

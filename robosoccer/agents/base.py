@@ -12,7 +12,9 @@ class Policy(Protocol):
     """A policy for one agent of the penalty duel. Policies live outside the env (docs/policies.md).
 
     Optional members: ``action_mode`` ("skill" or "joint", None: either), ``explain()`` (a JSON-able dict
-    on the last decision, stored in replays) and ``end_episode(reward)`` (the duel's final reward)."""
+    on the last decision, stored in replays), ``face(opponent)`` (the opponent policy's name, before each
+    duel), ``end_duel(observation, info)`` (the last step's, with the outcome and the touches) and
+    ``end_episode(reward)`` (the duel's final reward). ``robosoccer.match.play_duel`` calls them."""
 
     name: str
 
