@@ -1,5 +1,5 @@
 """The command line: ``robosoccer play | shootout | replay info|verify|export|view | bench | train keeper|kick |
-selfplay | experiment fossel2010|claes2009|rspso2020``.
+measure keeper | selfplay | experiment fossel2010|claes2009|rspso2020``.
 
 One module per command group registers its sub-parsers (``add_commands``) and binds each to its handler
 with ``set_defaults(handler=...)``; ``main`` parses and runs the handler. Errors in what the user gave (a
@@ -12,11 +12,11 @@ import argparse
 import os
 import sys
 
-from robosoccer.cli import bench, experiment, matches, replay, selfplay, train
+from robosoccer.cli import bench, experiment, matches, measure, replay, selfplay, train
 from robosoccer.cli.common import OneLineErrorParser
 from robosoccer.errors import RobosoccerError
 
-COMMAND_GROUPS = (matches, bench, replay, train, selfplay, experiment)  # in the order `--help` lists them
+COMMAND_GROUPS = (matches, bench, replay, train, measure, selfplay, experiment)  # in the order `--help` lists them
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -20,6 +20,7 @@ from robosoccer.config.env import (
 )
 from robosoccer.config.fossel2010 import Fossel2010Config
 from robosoccer.config.keeper import DQNConfig, FosselStateConfig, KeeperRulesConfig, KeeperTrainConfig, QLearnerConfig
+from robosoccer.config.keeper_model import KeeperMeasureConfig
 from robosoccer.config.kick import KickEnvConfig, KickLearnerConfig, KickRewardConfig, KickTrainConfig
 from robosoccer.config.match import MatchConfig, ShootoutConfig, ShootoutSideConfig
 from robosoccer.config.presets import KEEPER_DRILL, EnvPresetModel, KeeperDrillModel, SkillDuelModel
@@ -56,6 +57,7 @@ __all__ = [
     # the keeper
     "DQNConfig",
     "FosselStateConfig",
+    "KeeperMeasureConfig",
     "KeeperRulesConfig",
     "KeeperTrainConfig",
     "QLearnerConfig",
