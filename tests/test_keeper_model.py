@@ -187,3 +187,14 @@ def test_the_online_update_moves_towards_what_was_seen():
     assert faster.duels == 4 and "adapted over 4 duels" in faster.source
     more = adapt(base, quick * 10)
     assert more.reaction_s < faster.reaction_s  # the more it saw, the nearer what it saw
+
+
+@pytest.mark.parametrize("keeper", ["keeper_rules", "keeper_q", "keeper_dqn"])
+def test_every_shipped_keepers_card_holds_its_measured_model(keeper):
+    from robosoccer.files import POLICY_DIR
+
+    model = model_for(keeper)
+    assert model.source == str(POLICY_DIR / f"{keeper}.json") and model.duels >= 40
+    assert model.measured["command"].startswith(f"robosoccer measure keeper --keeper {keeper}")
+    assert model.measured["commit"] and "+changes" not in model.measured["commit"] and model.measured["date"]
+    assert 0.1 < model.reaction_s < 2.0 and all(model.side(name).shots > 0 for name in ("left", "right"))
