@@ -21,6 +21,7 @@ from robosoccer.config.env import (
 )
 from robosoccer.config.fossel2010 import Fossel2010Config
 from robosoccer.config.keeper import DQNConfig, FosselStateConfig, KeeperRulesConfig, KeeperTrainConfig, QLearnerConfig
+from robosoccer.config.keeper_model import KeeperMeasureConfig
 from robosoccer.config.kick import (
     KickCompareConfig,
     KickEnvConfig,
@@ -65,6 +66,7 @@ __all__ = [
     "DQNConfig",
     "DuelsConfig",
     "FosselStateConfig",
+    "KeeperMeasureConfig",
     "KeeperRulesConfig",
     "KeeperTrainConfig",
     "QLearnerConfig",
