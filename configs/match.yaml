@@ -1,6 +1,6 @@
 # robosoccer play --config configs/match.yaml (robosoccer.config.MatchConfig), here at its defaults.
 # The command's flags (--duels, --striker, ...) and --set key.path=value override what is here.
-striker: rspso_striker   # aims with RSPSO at the point the keeper reaches last (policies/kick_model.json)
+striker: rspso_striker   # aims with RSPSO at the point the keeper reaches last, kicks with the learned kick
 keeper: keeper_q         # the shipped Q-learning keeper (policies/keeper_q.npz)
 duels: 5
 seed: 0                  # duel i has seed + i

@@ -2,6 +2,8 @@
 # Use with: penalty_v0.parallel_env(config=load_yaml("configs/penalty.yaml", PenaltyEnvConfig)), or as the
 # env: section of configs/match.yaml and configs/shootout.yaml.
 control_hz: 60        # agent decisions per second; must divide the 240 Hz physics rate
+kick_controller: learned   # the striker's kick in skill mode: learned (learned_kick) or scripted (kick_left)
+learned_kick: kick_ps      # a policy in policies/ (kick_ps, or Claes 2009's kick_q) or a path to its .npz
 max_cycles: 900       # control steps before a timeout (15 s at 60 Hz)
 start:                # uniform ranges [low, high], drawn at every reset from the env's Generator
   ball_x_m: {low: -0.02, high: 0.02}          # ball offset from the penalty mark, along the field

@@ -43,8 +43,8 @@ def add_commands(commands: Commands) -> None:
     play.add_argument(
         "--kick",
         choices=("scripted", "learned"),
-        help="the striker's kick in skill mode: kick_left, or the learned kick of policies/kick_q.npz "
-        "(default: the config's kick_controller, scripted)",
+        help="the striker's kick in skill mode: the learned kick (the config's learned_kick, policies/kick_ps) "
+        "or kick_left (default: the config's kick_controller, learned)",
     )
     play.add_argument("--max-cycles", type=positive_int, help="control steps before a timeout")
     add_set(play)

@@ -138,10 +138,12 @@ class PenaltyEnvConfig(StrictModel):
 
     action_mode: Literal["joint", "skill"] = "joint"
     kick_controller: Literal["scripted", "learned"] = Field(
-        "scripted", description="the striker's kick in skill mode: kick_left, or a trained kick_q replayed"
+        "learned", description="the striker's kick in skill mode: the learned kick (learned_kick), or kick_left"
     )
     learned_kick: str = Field(
-        "kick_q", min_length=1, description="the learned kick's policy: a name in policies/ or a path to a .npz"
+        "kick_ps",
+        min_length=1,
+        description="the learned kick's policy: a name in policies/ (kick_ps, or Claes 2009's kick_q) or a .npz path",
     )
     shooter: Literal["striker", "launcher"] = Field(
         "striker", description="who shoots: the striker robot, or a launcher that rolls the ball (keeper drills)"

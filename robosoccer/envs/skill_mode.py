@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from robosoccer.envs.kick_controllers import make_kick_controller
+from robosoccer.envs.kick_controllers import DEFAULT_LEARNED_KICK, make_kick_controller
 from robosoccer.rules.set_piece import approach_pose
 from robosoccer.sim.joints import ACTUATED_JOINTS, ACTUATED_LOWER_RAD, ACTUATED_UPPER_RAD
 from robosoccer.sim.motions import Keyframe, Motion, MotionPlayer
@@ -130,7 +130,9 @@ class KeeperSkills:
 class StrikerSetPiece:
     """Reads the set-up at the first step, places the striker, then plays the kick to its end."""
 
-    def __init__(self, robot: Nao, control_dt_s: float, kick_controller: str, learned_kick: str = "kick_q") -> None:
+    def __init__(
+        self, robot: Nao, control_dt_s: float, kick_controller: str, learned_kick: str = DEFAULT_LEARNED_KICK
+    ) -> None:
         self.robot = robot
         self.kick = make_kick_controller(kick_controller, control_dt_s, learned_kick)
         self.setup: dict[str, float] | None = None
