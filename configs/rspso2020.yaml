@@ -1,12 +1,12 @@
 # robosoccer experiment rspso2020 --config configs/rspso2020.yaml --workers 2
-# Seed 000's distances, 100 shots each at five angles, on an empty goal and against keeper_rules;
+# Seed 000's distances, 100 shots each at five angles, on an empty goal and against every shipped keeper;
 # then RSPSO vs plain PSO vs pyswarms over 30 seeds on the test functions and the aiming objective.
 seed: 2020
 distances_m: [0.15, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0]
 angles_deg: [-60, -30, 0, 30, 60]
 shots_per_distance: 100
 chunk: 20
-opponents: [empty, keeper_rules]
+opponents: [empty, keeper_rules, keeper_q, keeper_dqn]
 keeper_room_m: 0.45
 max_cycles: 900
 striker:

@@ -127,13 +127,13 @@ def run_job(job: Job) -> str:
 # --- the duels ---------------------------------------------------------------------------------------
 def make_striker(config: Rspso2020Config, use_keeper: bool):
     from robosoccer.agents.rspso_striker import RSPSOStriker
-    from robosoccer.files import POLICY_DIR
+    from robosoccer.files import kick_model_path
     from robosoccer.learning.rspso import RSPSOSettings
     from robosoccer.rules.kick_model import KickModel
 
     s = config.striker
     return RSPSOStriker(
-        KickModel.load(POLICY_DIR / "kick_model.json"),
+        KickModel.load(kick_model_path(config.env.kick_controller, config.env.learned_kick)),
         RSPSOSettings(particles=s.particles),
         budget=s.budget,
         min_power=s.min_power,
@@ -145,6 +145,7 @@ def play_duels(
     config: Rspso2020Config, opponent: str, distance_index: int, first: int, count: int
 ) -> list[dict[str, Any]]:
     from robosoccer.agents.keeper_rules import RulesKeeper
+    from robosoccer.agents.registry import make_policy
     from robosoccer.envs.penalty import PenaltyEnv
     from robosoccer.sim.field import GOAL_LINE_X_M
     from robosoccer.sim.scene import KEEPER, STRIKER
@@ -152,9 +153,9 @@ def play_duels(
 
     distance = config.distances_m[distance_index]
     striker = make_striker(config, use_keeper=opponent != "empty")
-    keeper = RulesKeeper(config.rules)
     stand_still = KEEPER_ACTIONS.index("stand_still")
     env = PenaltyEnv(config.env, max_cycles=config.max_cycles)
+    keeper = RulesKeeper(config.rules) if opponent in ("keeper_rules", "empty") else make_policy(opponent, env, KEEPER)
     rows = []
     try:
         for shot in range(first, first + count):
@@ -167,6 +168,8 @@ def play_duels(
                 options["keeper_forward_max_m"] = ball_xy[0] - GOAL_LINE_X_M - config.keeper_room_m
             seed = duel_seed(config.seed, distance_index, shot)
             observations, infos = env.reset(seed=seed, options=options)
+            if opponent != "empty":  # the striker plans with that keeper's model, learnt on within the job
+                striker.face(opponent)
             striker.reset(np.random.default_rng([seed, 1]))
             keeper.reset(np.random.default_rng([seed, 2]))
             started = time.perf_counter()
@@ -176,6 +179,8 @@ def play_duels(
                 keeper_action = keeper.act(observations[KEEPER], infos[KEEPER]) if opponent != "empty" else stand_still
                 actions = {STRIKER: striker.act(observations[STRIKER], infos[STRIKER]), KEEPER: keeper_action}
                 observations, _, _, _, infos = env.step(actions)
+            if opponent != "empty":
+                striker.end_duel(observations[STRIKER], infos[STRIKER])
             decision = striker.decision
             rows.append(
                 {

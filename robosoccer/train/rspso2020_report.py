@@ -10,12 +10,18 @@ import numpy as np
 import yaml
 
 from robosoccer.config import Rspso2020Config
+from robosoccer.files import kick_model_path
 from robosoccer.train.optimisers import OPTIMISER_NAMES, OPTIMISERS, markdown_table
 from robosoccer.train.plots import pyplot, save_figure
 from robosoccer.train.runs import made_at
 
-OPPONENT_LABEL = {"empty": "empty goal (keeper aside)", "keeper_rules": "against keeper_rules"}
-OPPONENT_COLOUR = {"empty": "tab:blue", "keeper_rules": "tab:red"}
+OPPONENT_LABEL = {
+    "empty": "empty goal (keeper aside)",
+    "keeper_rules": "against keeper_rules",
+    "keeper_q": "against keeper_q",
+    "keeper_dqn": "against keeper_dqn",
+}
+OPPONENT_COLOUR = {"empty": "tab:blue", "keeper_rules": "tab:red", "keeper_q": "tab:green", "keeper_dqn": "tab:purple"}
 
 
 def figure(config: Rspso2020Config, summary: dict[str, Any], path: Path) -> Path:
@@ -134,11 +140,13 @@ def markdown(config: Rspso2020Config, summary: dict[str, Any], command: str, tim
         + ".",
         "",
         f"Duels: `rspso_striker` (RSPSO, {s.particles} particles, {s.budget} evaluations per decision, power "
-        f"{s.min_power:g}..1; kick: {config.env.kick_controller}, calibrated kick model `policies/kick_model.json`) "
+        f"{s.min_power:g}..1; kick: {config.env.kick_controller}, calibrated kick model "
+        f"`policies/{kick_model_path(config.env.kick_controller, config.env.learned_kick).name}`; against a keeper "
+        "it plans with that keeper's model from its card, adapted over the duels of each job) "
         f"takes one set piece per duel from a ball at each distance (from the middle of the goal line), the ball's "
         f"direction from the goal cycling through {', '.join(f'{a:+g}' for a in config.angles_deg)} degrees. "
         f"{config.shots_per_distance} shots per distance and opponent; the same starts and seeds for every "
-        f"opponent. Against keeper_rules the keeper starts at least {config.keeper_room_m} m behind the ball "
+        f"opponent. Against a keeper the keeper starts at least {config.keeper_room_m} m behind the ball "
         "(inside its goal for the closest balls). Success rate: goals / shots, with 95% Wilson intervals. A duel "
         f"not decided after {config.max_cycles / config.env.control_hz:.0f} s is a timeout (no goal).",
         "",
