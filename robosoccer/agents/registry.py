@@ -51,6 +51,13 @@ def _keeper_dqn(env: DuelEnv, agent: str) -> Policy:
     return DQNKeeper.load(POLICY_DIR / "keeper_dqn.safetensors")
 
 
+def _keeper_learned(env: DuelEnv, agent: str) -> Policy:
+    from robosoccer.agents.keeper_learned import LearnedKeeper
+    from robosoccer.files import POLICY_DIR
+
+    return LearnedKeeper.load(POLICY_DIR / "keeper_learned.npz")
+
+
 def _rspso_striker(env: DuelEnv, agent: str) -> Policy:
     from robosoccer.agents.rspso_striker import RSPSOStriker
     from robosoccer.files import kick_model_path
@@ -84,6 +91,12 @@ POLICIES: dict[str, PolicyEntry] = {
     "keeper_rules": PolicyEntry(_keeper_rules, "skill", (KEEPER,), "Fossel 2010's hard-coded five-step keeper"),
     "keeper_q": PolicyEntry(_keeper_q, "skill", (KEEPER,), "Fossel 2010's Q-learning keeper, policies/keeper_q.npz"),
     "keeper_dqn": PolicyEntry(_keeper_dqn, "skill", (KEEPER,), "a DQN keeper, policies/keeper_dqn.safetensors"),
+    "keeper_learned": PolicyEntry(
+        _keeper_learned,
+        "skill",
+        (KEEPER,),
+        "a Q-table over impact offset, time to its line and posture, policies/keeper_learned.npz",
+    ),
     "scripted_kick": PolicyEntry(
         lambda env, agent: ScriptedStriker(env.control_dt_s),
         "joint",

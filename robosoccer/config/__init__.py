@@ -20,6 +20,12 @@ from robosoccer.config.env import (
 )
 from robosoccer.config.fossel2010 import Fossel2010Config
 from robosoccer.config.keeper import DQNConfig, FosselStateConfig, KeeperRulesConfig, KeeperTrainConfig, QLearnerConfig
+from robosoccer.config.keeper_learned import (
+    KeeperEvalConfig,
+    LearnedKeeperConfig,
+    LearnedKeeperTrainConfig,
+    LearnedStateConfig,
+)
 from robosoccer.config.kick import (
     KickCompareConfig,
     KickEnvConfig,
@@ -63,8 +69,12 @@ __all__ = [
     # the keeper
     "DQNConfig",
     "FosselStateConfig",
+    "KeeperEvalConfig",
     "KeeperRulesConfig",
     "KeeperTrainConfig",
+    "LearnedKeeperConfig",
+    "LearnedKeeperTrainConfig",
+    "LearnedStateConfig",
     "QLearnerConfig",
     # the learned kick
     "KickCompareConfig",

@@ -1,0 +1,121 @@
+"""``keeper_learned``: a tabular Q-learning keeper over the state a save depends on.
+
+Its state (``robosoccer.learning.keeper_state``) is its posture, how far from it the perceived impact
+point lies and how long the ball takes to reach its line under the rolling law, always seen from the
+side the ball comes to, so the table is shared by both sides. Every keeper skill is an action (the
+action mask says which are allowed). Nothing of keeper_rules is in it: when to dive, to which side, or
+to hold is what the table learnt from the env's rewards on training shots.
+
+One MDP step: standing still lasts until the state changes (as keeper_q's ``hold_until_state_changes``),
+so waiting is a move to the next, later state. Learning: Q-learning with gamma = 1 and each value the
+running mean of its targets; the episode's transitions are kept and updated backwards when it ends,
+so the outcome reaches every decision of the shot at once. Greedy, it takes the best allowed action and
+of equal values the first (stand_still): an action the table knows nothing better of is not taken.
+Exploring, it takes a random allowed action with probability epsilon, falling linearly over the
+training shots (``LearnedKeeperConfig``), so a dive gets tried at every moment of a shot.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from robosoccer.config.keeper_learned import LearnedKeeperConfig
+from robosoccer.files import PolicyFileError, card_section, read_policy_card, write_card
+from robosoccer.learning.keeper_state import MIRRORED, KeeperTableError, LearnedDiscretiser, MeanQTable
+
+STAND_STILL = 0
+TRAIN_WITH = "robosoccer train keeper_learned --config configs/keeper_learned.yaml"
+
+
+class LearnedKeeper:
+    name = "keeper_learned"
+    action_mode = "skill"
+
+    def __init__(
+        self, settings: LearnedKeeperConfig | None = None, table: MeanQTable | None = None, learning: bool = False
+    ) -> None:
+        self.settings = settings or LearnedKeeperConfig()
+        s = self.settings
+        self.discretiser = LearnedDiscretiser(s.state)
+        self.table = table or MeanQTable(self.discretiser.shape, s.min_alpha, s.gamma, s.initial_q)
+        if self.table.shape != self.discretiser.shape:
+            raise KeeperTableError(f"table of shape {self.table.shape}, the state space is {self.discretiser.shape}")
+        self.learning = learning
+        self.episodes = 0  # training shots ended, for epsilon
+        self.rng = np.random.default_rng(0)
+        self.card: dict[str, Any] = {}
+        self._episode: list[tuple[tuple[int, ...], int, np.ndarray]] = []
+        self._held: tuple[int, ...] | None = None
+        self._last: dict[str, Any] = {}
+
+    def reset(self, rng: np.random.Generator) -> None:
+        self.rng = rng
+        self._episode = []
+        self._held = None
+
+    def epsilon(self) -> float:
+        s = self.settings
+        done = min(1.0, self.episodes / s.epsilon_decay_episodes)
+        return s.epsilon_start + (s.epsilon_end - s.epsilon_start) * done
+
+    def act(self, observation: np.ndarray, info: dict[str, Any]) -> int:
+        if not info.get("deciding", False):
+            return STAND_STILL  # ignored by the env while a motion runs
+        state, mirrored = self.discretiser.state(info)
+        if self._held == state:
+            return STAND_STILL  # standing still goes on until the state changes
+        mask = np.asarray(info["action_mask"])
+        if mirrored:
+            mask = mask[MIRRORED]
+        values = self.table.values(state)
+        allowed = np.flatnonzero(mask)
+        if self.learning and self.rng.random() < self.epsilon():
+            action = int(self.rng.choice(allowed))
+        else:
+            action = int(allowed[np.argmax(values[allowed])])  # ties: the first, stand_still
+        self._episode.append((state, action, mask))
+        self._held = state if action == STAND_STILL else None
+        self._last = {"state": list(state), "mirrored": mirrored, "q_values": [float(v) for v in values]}
+        return int(MIRRORED[action]) if mirrored else action
+
+    def explain(self) -> dict[str, Any]:
+        """For a replay: the state of its last decision (in the ball's side's frame) and its values."""
+        return dict(self._last)
+
+    def end_episode(self, reward: float) -> None:
+        """Learn from the shot: its decisions updated backwards, the last one with the reward."""
+        if self.learning:
+            following: tuple[tuple[int, ...], np.ndarray] | None = None
+            for state, action, mask in reversed(self._episode):
+                if following is None:
+                    self.table.update(state, action, float(reward), None, None)
+                else:
+                    self.table.update(state, action, 0.0, following[0], following[1])
+                following = (state, mask)
+            self.episodes += 1
+        self._episode = []
+        self._held = None
+
+    # --- files ---------------------------------------------------------------------------------------
+    def save(self, path: str | Path, **card: Any) -> None:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self.table.save(path)
+        write_card(path, self.name, learner=self.settings.model_dump(mode="json"), **card)
+
+    @classmethod
+    def load(cls, path: str | Path) -> LearnedKeeper:
+        path = Path(path)
+        card = read_policy_card(path, cls.name, "keeper_learned table", TRAIN_WITH)
+        settings = card_section(card, path, "learner", LearnedKeeperConfig)
+        try:
+            table = MeanQTable.load(path, LearnedDiscretiser(settings.state).shape)
+        except KeeperTableError as error:
+            raise PolicyFileError(str(error)) from None
+        keeper = cls(settings, table)
+        keeper.episodes = int(card.get("episodes", 0))
+        keeper.card = card
+        return keeper

@@ -1,0 +1,116 @@
+"""Settings of ``keeper_learned`` (robosoccer.agents.keeper_learned), its training and its evaluation.
+
+The keeper's state is what a save depends on: its posture, the perceived impact point's distance from
+it (one side; the table is shared by both sides, mirrored), and the ball's time to the keeper's line
+under the carpet's rolling law. It trains on launched shots with the ``sparse`` reward (+1 kept out,
+-1 goal), the figure the targets count, alternating the perceptions it is trained for.
+"""
+
+from __future__ import annotations
+
+from typing import ClassVar, Literal
+
+from pydantic import Field, model_validator
+
+from robosoccer.config.base import StrictModel
+from robosoccer.config.env import PenaltyEnvConfig
+from robosoccer.config.keeper import KeeperRulesConfig
+from robosoccer.config.presets import KEEPER_DRILL, EnvPresetModel
+from robosoccer.sim.materials import CARPET_DECELERATION_MPS2
+
+LEARNED_DRILL = {**KEEPER_DRILL, "reward_profile": "sparse"}
+LAUNCHED_SKILL = {"action_mode": "skill", "shooter": "launcher"}
+
+
+def _increasing(name: str, edges: tuple[float, ...]) -> None:
+    if any(b <= a for a, b in zip(edges, edges[1:], strict=False)):
+        raise ValueError(f"{name} must be strictly increasing, got {list(edges)}")
+
+
+class LearnedStateConfig(StrictModel):
+    """The buckets of keeper_learned's state (n edges -> n + 1 buckets)."""
+
+    impact_edges_m: tuple[float, ...] = Field(
+        (0.05, 0.12, 0.2, 0.28, 0.36, 0.46, 0.58, 0.72, 0.9),
+        description="|perceived impact point - keeper y|; one more bucket for no impact estimate",
+    )
+    time_edges_s: tuple[float, ...] = Field(
+        (0.25, 0.45, 0.65, 0.85, 1.05, 1.3, 1.6, 2.0, 2.6),
+        description="the ball's time to the keeper's line; one more bucket for a ball that stops first",
+    )
+    deceleration_mps2: float = Field(
+        CARPET_DECELERATION_MPS2, gt=0, description="the rolling law's deceleration (the carpet's)"
+    )
+
+    @model_validator(mode="after")
+    def _edges(self) -> LearnedStateConfig:
+        _increasing("impact_edges_m", self.impact_edges_m)
+        _increasing("time_edges_s", self.time_edges_s)
+        if self.impact_edges_m[0] <= 0 or self.time_edges_s[0] <= 0:
+            raise ValueError("impact_edges_m and time_edges_s must be positive")
+        return self
+
+
+class LearnedKeeperConfig(StrictModel):
+    """Tabular Q-learning, gamma per decision, each Q(s, a) the running mean of ``initial_q`` (weight 1)
+    and its targets (step 1 / (visits + 1), floored at ``min_alpha``), the episode's updates applied
+    backwards at its end."""
+
+    gamma: float = Field(1.0, ge=0, le=1, description="per decision; the reward comes only at the end")
+    initial_q: float = Field(0.0, ge=-1, le=1, description="every value before its first update")
+    min_alpha: float = Field(0.05, gt=0, le=1, description="the step never falls below this")
+    epsilon_start: float = Field(0.15, ge=0, le=1, description="epsilon-greedy exploration at the first shot ...")
+    epsilon_end: float = Field(0.02, ge=0, le=1, description="... falling linearly to this")
+    epsilon_decay_episodes: int = Field(1200, ge=1)
+    state: LearnedStateConfig = LearnedStateConfig()
+
+
+class LearnedKeeperTrainConfig(EnvPresetModel):
+    """``robosoccer train keeper_learned`` (configs/keeper_learned.yaml): training shot ``i`` is shot ``i``
+    of the ``shot_seed`` list, played with perception ``perceptions[i % len(perceptions)]``; validation
+    plays the ``validation_shot_seed`` list under each perception and the checkpoint with the best mean
+    on-target save rate becomes the policy."""
+
+    env_defaults: ClassVar[dict[str, str]] = LEARNED_DRILL
+    env_required: ClassVar[dict[str, str]] = LAUNCHED_SKILL
+    env_purpose: ClassVar[str] = "keeper training"
+
+    episodes: int = Field(1600, ge=1)
+    seed: int = Field(2520, ge=0, description="the learner's exploration and the envs' resets")
+    shot_seed: int = Field(2521, ge=0, description="names the list of training shots")
+    perceptions: tuple[Literal["truth", "noisy", "camera"], ...] = Field(("truth", "noisy"), min_length=1)
+    checkpoint_every: int = Field(50, ge=1)
+    validation_shots: int = Field(50, ge=0, description="greedy validation shots per perception and check")
+    validation_every: int = Field(200, ge=1)
+    validation_shot_seed: int = Field(2522, ge=0, description="names the list of validation shots")
+    max_cycles: int = Field(240, ge=1, description="control steps per shot before a timeout (kept out)")
+    env: PenaltyEnvConfig = PenaltyEnvConfig(**LEARNED_DRILL)
+    learner: LearnedKeeperConfig = LearnedKeeperConfig()
+
+
+class KeeperEvalConfig(EnvPresetModel):
+    """``robosoccer experiment keeper_eval`` (configs/keeper_eval.yaml): keepers on fossel2010's
+    evaluation shots (its ``seed`` names them as there: shots ``seed + 3``, env seeds ``seed + 4``)."""
+
+    env_defaults: ClassVar[dict[str, str]] = KEEPER_DRILL
+    env_required: ClassVar[dict[str, str]] = LAUNCHED_SKILL
+    env_purpose: ClassVar[str] = "keeper evaluation"
+
+    seed: int = Field(2010, ge=0, description="fossel2010's seed: the same evaluation shots and env seeds")
+    eval_shots: int = Field(400, ge=1)
+    eval_chunk: int = Field(50, ge=1, description="shots per job (a job's file is its resume point)")
+    keepers: tuple[str, ...] = Field(("keeper_rules", "keeper_learned"), min_length=1)
+    baseline: str = Field("keeper_rules", description="the keeper each other is paired with (McNemar)")
+    policy_files: dict[str, str] = Field(
+        default_factory=dict, description="a keeper's policy file, if not the one in policies/"
+    )
+    perceptions: tuple[Literal["truth", "noisy", "camera"], ...] = ("truth", "noisy", "camera")
+    max_cycles: int = Field(240, ge=1)
+    env: PenaltyEnvConfig = PenaltyEnvConfig(**KEEPER_DRILL)
+    rules: KeeperRulesConfig = KeeperRulesConfig()
+
+    @model_validator(mode="after")
+    def _baseline(self) -> KeeperEvalConfig:
+        if self.baseline not in self.keepers:
+            raise ValueError(f"baseline {self.baseline!r} must be one of keepers {list(self.keepers)}")
+        return self
