@@ -1,4 +1,4 @@
-"""``robosoccer train keeper | kick | kick_ps``: train a policy from a YAML config into a run directory.
+"""``robosoccer train keeper | keeper_learned | kick | kick_ps``: train a policy from a YAML config.
 
 The trainers take the same arguments and run the same way; what differs (the config model, the
 trainer, the lines printed before and after) is one row of ``TRAINERS``.
@@ -15,7 +15,14 @@ from pathlib import Path
 from typing import Any
 
 from robosoccer.cli.common import Commands, add_set, load, positive_int, run_dir
-from robosoccer.config import ConfigError, KeeperTrainConfig, KickSearchConfig, KickTrainConfig, StrictModel
+from robosoccer.config import (
+    ConfigError,
+    KeeperTrainConfig,
+    KickSearchConfig,
+    KickTrainConfig,
+    LearnedKeeperTrainConfig,
+    StrictModel,
+)
 
 
 @dataclass(frozen=True)
@@ -44,6 +51,13 @@ def _summarise_keeper(summary: Any, wall_s: float) -> str:
     return (
         f"{summary.episodes} shots, {summary.goals} goals conceded; policy {summary.policy_path}, "
         f"episodes {summary.csv_path}" + _curve(summary)
+    )
+
+
+def _announce_learned_keeper(config: LearnedKeeperTrainConfig, out: Path) -> str:
+    return (
+        f"training keeper_learned for {config.episodes} shots ({' / '.join(config.perceptions)} perception, "
+        f"seed {config.seed}, shots {config.shot_seed}) in {out}"
     )
 
 
@@ -85,6 +99,17 @@ TRAINERS = {
         model=KeeperTrainConfig,
         trainer=("robosoccer.train.keeper", "train_keeper"),
         announce=_announce_keeper,
+        summarise=_summarise_keeper,
+    ),
+    "keeper_learned": Trainer(
+        help="train keeper_learned on launched shots under several perceptions",
+        description="Train the learned keeper (LearnedKeeperTrainConfig): a Q-table over the impact offset, "
+        "the ball's time to the keeper's line and the posture. Writes keeper_learned.npz and its card (the best "
+        "validated checkpoint), episodes.csv, validation.csv and learning_curve.png into --out; rerunning resumes.",
+        example_config="configs/keeper_learned.yaml",
+        model=LearnedKeeperTrainConfig,
+        trainer=("robosoccer.train.keeper_learned", "train_learned_keeper"),
+        announce=_announce_learned_keeper,
         summarise=_summarise_keeper,
     ),
     "kick": Trainer(

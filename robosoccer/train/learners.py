@@ -13,6 +13,7 @@ from typing import Any, TypeVar
 import numpy as np
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
+from robosoccer.agents.keeper_learned import LearnedKeeper
 from robosoccer.agents.keeper_q import QKeeper
 from robosoccer.agents.striker_q import QStriker
 from robosoccer.envs.kick import KickEnv
@@ -100,6 +101,38 @@ class DQNKeeperLearner(_Keeper):
 
     def spec_extra(self) -> dict[str, Any]:
         return {"episodes": self.agent.episodes}  # a frozen copy's epsilon decays with them
+
+
+class LearnedKeeperLearner:
+    """``keeper_learned``: its table is all there is to resume from; the shots it has learnt from (for
+    its epsilon) are in the card. Its rows report the epsilon each training shot explored with."""
+
+    def __init__(self, agent: LearnedKeeper) -> None:
+        self.agent = agent
+        self.name = agent.name
+        self._epsilon: float | None = None
+
+    def act(self, env: PenaltyEnv, episode: Episode, learn: bool = True) -> ShotResult:
+        learning, self.agent.learning = self.agent.learning, learn
+        if learn:
+            self._epsilon = self.agent.epsilon()
+        try:
+            return play_shot(env, self.agent, episode.setup, episode.index, episode.seed)
+        finally:
+            self.agent.learning = learning
+
+    def save(self, path: Path, state: Path | None = None, **card: Any) -> None:
+        self.agent.save(path, **card)
+
+    def restore(self, path: Path, state: Path) -> None:
+        saved = LearnedKeeper.load(path)
+        self.agent.table, self.agent.episodes = saved.table, saved.episodes
+
+    def diagnostics(self) -> dict[str, Any]:
+        return {
+            "cumulated_q": float(self.agent.table.q.sum()),
+            "epsilon": "" if self._epsilon is None else round(self._epsilon, 4),
+        }
 
 
 class KickQLearner:

@@ -39,8 +39,10 @@ def save_figure(fig, path: Path) -> Path:
     return path
 
 
-def learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 50) -> Path:
-    """Goals conceded (cumulative) and the moving average of the keeper's reward per shot."""
+def learning_curve(
+    csv_path: Path, png_path: Path, title: str, window: int = 50, reward: str = "Fossel reward (100 / 75 / -10)"
+) -> Path:
+    """Goals conceded (cumulative) and the moving average of the keeper's ``reward`` per shot."""
     with Path(csv_path).open(newline="") as handle:
         rows = list(csv.DictReader(handle))
     plt = pyplot()
@@ -50,7 +52,7 @@ def learning_curve(csv_path: Path, png_path: Path, title: str, window: int = 50)
     left.set(xlabel="shot", ylabel="goals conceded (cumulative)", title=title)
     rewards = [float(r["reward"]) for r in rows]
     right.plot(episodes, moving_average(rewards, window), color="tab:blue")
-    right.set(xlabel="shot", ylabel=f"reward, moving average of {window}", title="Fossel reward (100 / 75 / -10)")
+    right.set(xlabel="shot", ylabel=f"reward, moving average of {window}", title=reward)
     validation_csv = Path(csv_path).parent / "validation.csv"
     if validation_csv.exists():
         with validation_csv.open(newline="") as handle:

@@ -1,0 +1,157 @@
+"""``robosoccer train keeper_learned``: keeper_learned learning from launched shots under several perceptions.
+
+The run directory is the training loop's (robosoccer.train.loop): ``episodes.csv`` (one row per
+training shot, with the perception it was played with), ``checkpoint/``, ``validation.csv`` (the mean
+on-target save rate over the perceptions and each one's), ``keeper_learned.npz`` and its card (the
+checkpoint with the best validation), ``learning_curve.png``. Training shot ``i`` is shot ``i`` of the
+``shot_seed`` list, played with ``perceptions[i % len(perceptions)]`` and env seed
+``episode_seed(seed, i)``; validation shot ``j`` of the ``validation_shot_seed`` list plays under every
+perception with env seed ``episode_seed(validation_shot_seed, j)``. Both lists are the run's own, apart
+from fossel2010's training, validation and evaluation lists.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from robosoccer.agents.keeper_learned import LearnedKeeper
+from robosoccer.config import PenaltyEnvConfig
+from robosoccer.config.keeper_learned import LearnedKeeperTrainConfig
+from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.files import write_atomically
+from robosoccer.rules.shots import draw_shot, shot_rng
+from robosoccer.train.drill import ShotResult
+from robosoccer.train.keeper import CSV_FIELDS, TrainSummary
+from robosoccer.train.learners import LearnedKeeperLearner
+from robosoccer.train.loop import Course, Episode, train
+from robosoccer.train.runs import one_run_at_a_time
+
+LEARNED_CSV_FIELDS = (*CSV_FIELDS, "perception")
+POLICY_NAME = "keeper_learned.npz"
+
+
+def perception_env(config: LearnedKeeperTrainConfig, mode: str) -> PenaltyEnv:
+    env = config.env.model_dump(mode="json")
+    env["perception"]["mode"] = mode
+    return PenaltyEnv(PenaltyEnvConfig(**env), max_cycles=config.max_cycles)
+
+
+class PerceptionEnvs:
+    """One env per perception the keeper trains for (the loop closes it as one)."""
+
+    def __init__(self, config: LearnedKeeperTrainConfig) -> None:
+        self.envs = {mode: perception_env(config, mode) for mode in config.perceptions}
+
+    def close(self) -> None:
+        for env in self.envs.values():
+            env.close()
+
+
+@dataclass
+class LearnedRecord:
+    """What a run has done so far (saved in progress.json)."""
+
+    episodes_done: int = 0
+    goals: int = 0
+    best_validation: float | None = None  # the mean over the perceptions of the on-target save rates
+    best_episode: int | None = None
+    validations: list[dict[str, Any]] = field(default_factory=list)
+
+
+class LearnedKeeperCourse(Course):
+    unit = "shot"
+    csv_fields = LEARNED_CSV_FIELDS
+    policy_name = POLICY_NAME
+    config: LearnedKeeperTrainConfig
+    record: LearnedRecord
+    learner: LearnedKeeperLearner
+
+    def __init__(self, config: LearnedKeeperTrainConfig) -> None:
+        super().__init__(config, LearnedKeeperLearner(LearnedKeeper(config.learner, learning=True)), LearnedRecord)
+
+    @property
+    def validations(self) -> int:
+        return self.config.validation_shots
+
+    def start(self, rows: list[dict[str, Any]]) -> None:
+        """Nothing to do: the goals so far are in the record, the shots seen in the learner's card."""
+
+    def make_env(self) -> PerceptionEnvs:
+        return PerceptionEnvs(self.config)
+
+    def play(self, env: PerceptionEnvs, index: int) -> tuple[ShotResult, dict[str, Any]]:
+        c = self.config
+        mode = c.perceptions[index % len(c.perceptions)]
+        shot = draw_shot(shot_rng(c.shot_seed, index), c.env.shots)
+        result: ShotResult = self.learner.act(env.envs[mode], Episode(index, c.seed, shot))
+        self.record.goals += result.conceded
+        row = result.row()
+        return result, {
+            **{k: row[k] for k in CSV_FIELDS if k in row},
+            "episode": index + 1,
+            "conceded": int(result.conceded),
+            "goals_so_far": self.record.goals,
+            "perception": mode,
+            **self.learner.diagnostics(),
+        }
+
+    def postfix(self, result: ShotResult, episodes: int) -> dict[str, Any]:
+        return {"goals": self.record.goals, "rate": f"{self.record.goals / episodes:.2f}"}
+
+    def validate(self, env: PerceptionEnvs, run_dir: Path, rows: list[dict[str, Any]]) -> None:
+        """Greedy play on the validation shots under each perception; the best mean becomes the policy."""
+        c, record = self.config, self.record
+        shots = [draw_shot(shot_rng(c.validation_shot_seed, i), c.env.shots) for i in range(c.validation_shots)]
+        check: dict[str, Any] = {"episode": record.episodes_done}
+        for mode in c.perceptions:
+            results = [
+                self.learner.act(env.envs[mode], Episode(i, c.validation_shot_seed, shot), learn=False)
+                for i, shot in enumerate(shots)
+            ]
+            on_target = [r for r in results if r.on_target]
+            check[mode] = sum(not r.conceded for r in on_target) / max(1, len(on_target))
+        check["save_rate"] = sum(check[mode] for mode in c.perceptions) / len(c.perceptions)
+        record.validations.append(check)
+        if record.best_validation is None or check["save_rate"] > record.best_validation:
+            record.best_validation, record.best_episode = check["save_rate"], record.episodes_done
+            self.learner.save(run_dir / self.policy_name, **self.card(rows))
+        columns = ["episode", "save_rate", *c.perceptions]
+        lines = [",".join(columns)] + [
+            ",".join(str(v[k]) if k == "episode" else f"{v[k]:.4f}" for k in columns) for v in record.validations
+        ]
+        write_atomically(run_dir / "validation.csv", ("\n".join(lines) + "\n").encode())
+
+    def card(self, rows: list[dict[str, Any]]) -> dict[str, Any]:
+        return {
+            "training": self.config.model_dump(mode="json"),
+            "seed": self.config.seed,
+            "episodes": self.record.episodes_done,
+            "goals_conceded_in_training": self.record.goals,
+            "validation_save_rate": self.record.best_validation,
+            "validations": self.record.validations,
+        }
+
+    def curve(self, csv_path: Path, png_path: Path) -> Path:
+        from robosoccer.train.plots import learning_curve
+
+        return learning_curve(
+            csv_path, png_path, "keeper_learned training", reward="sparse reward (+1 kept out, -1 goal)"
+        )
+
+
+@one_run_at_a_time
+def train_learned_keeper(
+    config: LearnedKeeperTrainConfig,
+    run_dir: str | Path,
+    progress: bool = True,
+    on_episode: Callable[[ShotResult], None] | None = None,
+) -> TrainSummary:
+    """Train (or resume training) in ``run_dir``; returns where everything went."""
+    course = LearnedKeeperCourse(config)
+    done = train(course, Path(run_dir), progress, on_episode)
+    return TrainSummary(
+        done.episodes, course.record.goals, done.policy_path, done.csv_path, done.curve_path, done.interrupted
+    )
