@@ -43,6 +43,16 @@ EXPERIMENTS = {
         description="Fossel 2010's experiments: epsilon-greedy vs softmax, then Q-learning vs hard-coded vs DQN "
         "on the same evaluation shots. Writes report.md and its figures into --out; resumable.",
     ),
+    "keeper_eval": Experiment(
+        "KeeperEvalConfig",
+        "robosoccer.train.keeper_eval",
+        "run_keeper_eval",
+        help="keepers on fossel2010's evaluation shots, paired against keeper_rules (McNemar)",
+        description="Every keeper of the config on the same evaluation shots as fossel2010 (same env seeds) under "
+        "each perception: on-target save rates with 95% Wilson intervals and exact McNemar tests against the "
+        "baseline. Writes report.md, results.json and save_rates.png into --out; resumable.",
+        json=True,
+    ),
     "claes2009": Experiment(
         "Claes2009Config",
         "robosoccer.train.claes2009",

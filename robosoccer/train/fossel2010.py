@@ -36,7 +36,7 @@ from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
 
 
-def _seeds(seed: int) -> dict[str, int]:
+def experiment_seeds(seed: int) -> dict[str, int]:
     """Every stream of the experiment, named (they go into the report)."""
     return {
         "compare_shots": seed + 1,
@@ -69,7 +69,7 @@ def _train_config(
     env = config.env.model_dump(mode="json")
     env["perception"]["mode"] = perception
     q = {**config.q.model_dump(mode="json"), "selection": selection}
-    seeds = _seeds(config.seed)
+    seeds = experiment_seeds(config.seed)
     learner_seed = seeds["learners"] if learner_seed is None else learner_seed
     return {
         "agent": agent,
@@ -90,7 +90,7 @@ def _train_config(
 def plan(config: Fossel2010Config, out: Path) -> tuple[list[Job], dict[str, list[Job]]]:
     """The training jobs, and the evaluation jobs that wait for each (keyed by the training they need;
     '' for none)."""
-    seeds = _seeds(config.seed)
+    seeds = experiment_seeds(config.seed)
     trainings = []
     for run in range(config.compare_runs):  # both selections face the same shots in a run
         for selection in ("epsilon_greedy", "softmax"):
@@ -290,7 +290,7 @@ def summarise(config: Fossel2010Config, out: Path) -> dict[str, Any]:
                 "best_episode": progress["best_episode"],
                 "validations": progress["validations"],
             }
-    return {"compare": compare, "evaluation": evaluation, "training": training, "seeds": _seeds(config.seed)}
+    return {"compare": compare, "evaluation": evaluation, "training": training, "seeds": experiment_seeds(config.seed)}
 
 
 @one_run_at_a_time
