@@ -1,0 +1,177 @@
+"""keeper_learned: its state, its learning, its files, a duel through the registry, a resumed training,
+and the keeper_eval experiment's pairing."""
+
+import json
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import robosoccer
+from robosoccer.agents.keeper_learned import LearnedKeeper
+from robosoccer.agents.registry import make_policy
+from robosoccer.cli import main
+from robosoccer.config import LearnedKeeperConfig, LearnedKeeperTrainConfig, LearnedStateConfig, validate
+from robosoccer.files import PolicyFileError
+from robosoccer.learning.keeper_state import MIRRORED, LearnedDiscretiser, MeanQTable
+from robosoccer.rules.rolling import arrival_time_s
+from robosoccer.spec import KEEPER_ACTIONS, action_mask, keeper_action
+from robosoccer.train.keeper_eval import keeper_figures
+from robosoccer.train.keeper_learned import train_learned_keeper
+
+
+def info(offset=0.3, ahead=1.0, velocity=(-1.0, 0.0), posture="standing", approaching=True, tracked=True):
+    keeper_xy = (-4.3, 0.1)
+    return {
+        "deciding": True,
+        "posture": posture,
+        "action_mask": action_mask(posture),
+        "ball": {
+            "impact_offset_m": offset,
+            "approaching": approaching,
+            "tracked": tracked,
+            "position_xy": (keeper_xy[0] + ahead, 0.0),
+            "keeper_xy": keeper_xy,
+            "velocity_xy": velocity,
+        },
+    }
+
+
+def test_state_is_impact_distance_time_to_line_and_posture_seen_from_the_balls_side():
+    d = LearnedDiscretiser()
+    impact_edges, time_edges = LearnedStateConfig().impact_edges_m, LearnedStateConfig().time_edges_s
+    state, mirrored = d.state(info(offset=0.3, ahead=1.0, velocity=(-1.0, 0.0)))
+    seconds = arrival_time_s(1.0, 1.0)  # the rolling law: slower than 1 s at 1 m/s
+    assert seconds > 1.0 and not mirrored
+    assert state == (
+        0,
+        int(np.searchsorted(impact_edges, 0.3, "right")),
+        int(np.searchsorted(time_edges, seconds, "right")),
+    )
+    # the same ball to the keeper's right: the same state, mirrored; lying on its side counts as side 1
+    assert d.state(info(offset=-0.3)) == (state, True)
+    assert d.state(info(offset=-0.3, posture="lying_right"))[0][0] == 1
+    assert d.state(info(offset=0.3, posture="lying_right"))[0][0] == 2
+    # along the path: a ball coming at 45 degrees has sqrt(2) times the way to go
+    angled = d.time_to_line_s(1.0, (-1.0, 1.0))
+    assert angled == pytest.approx(arrival_time_s(math.sqrt(2), math.sqrt(2)))
+    # a ball that stops first, and one without an estimate, have buckets of their own
+    stops = d.state(info(ahead=3.0, velocity=(-0.5, 0.0)))[0]
+    assert math.isinf(d.time_to_line_s(3.0, (-0.5, 0.0))) and stops[2] == len(time_edges) + 1
+    assert d.state(info(tracked=False))[0] == (0, len(impact_edges) + 1, 0)
+    assert d.state(info(approaching=False))[0] == (0, len(impact_edges) + 1, 0)
+    assert d.shape == (4, len(impact_edges) + 2, len(time_edges) + 2)
+
+
+def test_mirrored_actions_swap_left_and_right_and_nothing_else():
+    names = [KEEPER_ACTIONS[i] for i in MIRRORED]
+    assert names[keeper_action("dive_left")] == "dive_right" and names[keeper_action("roll_right")] == "roll_left"
+    assert names[keeper_action("strafe_left")] == "strafe_right" and names[keeper_action("forward")] == "forward"
+    assert list(MIRRORED[MIRRORED]) == list(range(len(KEEPER_ACTIONS)))
+
+
+def test_values_are_running_means_with_the_initial_value_as_one_target():
+    table = MeanQTable((1, 1), min_alpha=0.01, initial_q=1.0)
+    for reward in (-1.0, -1.0, 1.0):
+        table.update((0, 0), 3, reward, None, None)
+    assert table.values((0, 0))[3] == pytest.approx((1.0 - 1.0 - 1.0 + 1.0) / 4)
+    assert table.values((0, 0))[0] == 1.0 and table.visits[0, 0, 3] == 3
+    # bootstrapping takes the best allowed action of the next state
+    table.q[0, 0] = np.arange(10.0)
+    table.update((0, 0), 1, 0.0, (0, 0), np.array([1, 1, 1, 0, 0, 0, 0, 0, 0, 0]))
+    assert table.values((0, 0))[1] == pytest.approx(1.0 + (2.0 - 1.0) / 2)
+
+
+def test_a_learning_keeper_waits_while_its_state_holds_and_learns_every_decision_backwards():
+    keeper = LearnedKeeper(LearnedKeeperConfig(epsilon_start=0.0, epsilon_end=0.0, initial_q=0.0), learning=True)
+    keeper.reset(np.random.default_rng(0))
+    still = keeper_action("stand_still")
+    far = info(offset=0.3, ahead=1.5)
+    keeper.table.q[keeper.discretiser.state(far)[0]][still] = 0.5  # waiting looks best there
+    assert keeper.act(None, far) == still and keeper.act(None, far) == still  # one decision, held
+    near = info(offset=-0.3, ahead=0.3)  # to the right: the table's "towards the ball" dive is dive_left
+    near_state = keeper.discretiser.state(near)[0]
+    keeper.table.q[near_state][keeper_action("dive_left")] = 0.7
+    assert keeper.act(None, near) == keeper_action("dive_right")
+    assert len(keeper._episode) == 2
+    keeper.end_episode(1.0)
+    assert keeper.table.values(near_state)[keeper_action("dive_left")] == pytest.approx(0.7 + (1.0 - 0.7) / 2)
+    far_state = keeper.discretiser.state(far)[0]
+    assert keeper.table.values(far_state)[still] == pytest.approx(0.5 + (0.85 - 0.5) / 2)  # the outcome reached it
+    assert keeper.episodes == 1
+
+
+def test_a_keeper_loads_from_its_card_and_a_damaged_one_is_refused_in_one_line(tmp_path, capsys, monkeypatch):
+    keeper = LearnedKeeper(LearnedKeeperConfig(initial_q=0.25))
+    keeper.table.q[0, 3, 4, 5] = -0.5
+    keeper.save(tmp_path / "keeper_learned.npz", episodes=7, seed=1)
+    loaded = LearnedKeeper.load(tmp_path / "keeper_learned.npz")
+    assert np.array_equal(loaded.table.q, keeper.table.q) and loaded.episodes == 7
+    assert loaded.card["policy"] == "keeper_learned" and loaded.settings == keeper.settings
+    card = json.loads((tmp_path / "keeper_learned.json").read_text())
+    cases = {
+        "truncated": lambda: (tmp_path / "keeper_learned.npz").write_bytes(b"PK\x03\x04 not a zip"),
+        "pickled": lambda: (tmp_path / "keeper_learned.npz").write_bytes(pickle.dumps({"q": 1})),
+        "other buckets": lambda: (tmp_path / "keeper_learned.json").write_text(
+            json.dumps({**card, "learner": {**card["learner"], "state": {"time_edges_s": [0.5, 1.0]}}})
+        ),
+        "bad learner": lambda: (tmp_path / "keeper_learned.json").write_text(
+            json.dumps({**card, "learner": {"gamma": 3}})
+        ),
+    }
+    monkeypatch.setattr("robosoccer.files.POLICY_DIR", tmp_path)
+    for case, damage in cases.items():
+        keeper.save(tmp_path / "keeper_learned.npz", episodes=7, seed=1)
+        damage()
+        with pytest.raises(PolicyFileError):
+            LearnedKeeper.load(tmp_path / "keeper_learned.npz")
+        status = main(
+            ["play", "--keeper", "keeper_learned", "--striker", "striker_scripted", "--duels", "1", "--no-replay"]
+        )
+        err = capsys.readouterr().err
+        assert status == 2 and err.count("\n") == 1 and "keeper_learned" in err, case
+
+
+def _tiny(episodes, **extra):
+    return validate(
+        LearnedKeeperTrainConfig,
+        {"episodes": episodes, "checkpoint_every": 2, "validation_shots": 2, "validation_every": 2, **extra},
+    )
+
+
+@pytest.mark.slow
+def test_a_resumed_training_equals_an_uninterrupted_one_and_its_policy_plays_a_duel(tmp_path, monkeypatch):
+    train_learned_keeper(_tiny(5), tmp_path / "whole", progress=False)
+    train_learned_keeper(_tiny(4), tmp_path / "parts", progress=False)  # stops at 4 ...
+    summary = train_learned_keeper(_tiny(5), tmp_path / "parts", progress=False)  # ... goes on to 5
+    for name in ("episodes.csv", "validation.csv"):
+        assert (tmp_path / "whole" / name).read_text() == (tmp_path / "parts" / name).read_text()
+    rows = (tmp_path / "parts" / "episodes.csv").read_text().splitlines()
+    assert [r.rsplit(",", 1)[1] for r in rows[1:]] == ["truth", "noisy", "truth", "noisy", "truth"]
+    whole = LearnedKeeper.load(tmp_path / "whole" / "checkpoint" / "keeper_learned.npz")
+    parts = LearnedKeeper.load(tmp_path / "parts" / "checkpoint" / "keeper_learned.npz")
+    assert np.array_equal(whole.table.q, parts.table.q) and parts.episodes == 5
+    card = json.loads(summary.policy_path.with_suffix(".json").read_text())
+    progress = json.loads((tmp_path / "parts" / "progress.json").read_text())
+    assert [v["episode"] for v in progress["validations"]] == [2, 4, 5]
+    assert card["episodes"] == progress["best_episode"]  # the policy is the best validated checkpoint
+    assert card["training"]["perceptions"] == ["truth", "noisy"] and card["seed"] == 2520
+    # through the registry, in a duel against the scripted striker
+    monkeypatch.setattr("robosoccer.files.POLICY_DIR", tmp_path / "parts")
+    result = robosoccer.play_match(striker="striker_scripted", keeper="keeper_learned", duels=2, seed=3)
+    assert sum(result.to_dict()["counts"].values()) == 2
+
+
+def test_the_paired_figures_count_the_shots_only_one_keeper_kept_out():
+    def rows(outcomes):
+        return [{"shot": i, "on_target": o != "wide", "outcome": o} for i, o in enumerate(outcomes)]
+
+    base = rows(["goal", "goal", "save", "save", "wide", "goal"])
+    this = rows(["save", "short", "goal", "save", "wide", "goal"])
+    figures = keeper_figures(this, base)
+    assert figures["on_target"] == 5 and figures["on_target_kept_out"] == 3 and figures["save_rate"] == 0.6
+    assert figures["vs_baseline"]["only_this_saves"] == 2 and figures["vs_baseline"]["only_baseline_saves"] == 1
+    assert figures["vs_baseline"]["mcnemar_p"] == pytest.approx(1.0)
+    with pytest.raises(ValueError, match="same on-target shots"):
+        keeper_figures(this[:-1], base)
