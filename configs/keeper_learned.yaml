@@ -14,9 +14,15 @@ max_cycles: 240             # 4 s per shot at 60 Hz; a shot not in by then is ke
 env:
   reward_profile: sparse    # +1 kept out, -1 goal: what the targets count
 learner:
+  actions: [stand_still, strafe_left, strafe_right, dive_left, dive_right, stand_up]
   gamma: 1.0
-  min_alpha: 0.05
-  initial_q: 0.0            # ties go to stand_still: an untried action is not taken greedily
-  epsilon_start: 0.15       # a random allowed action at this share of the decisions ...
-  epsilon_end: 0.02         # ... falling linearly to this over 1200 shots
+  min_alpha: 0.1            # bootstrapped targets change as it learns: never average over all of them
+  initial_q: 0.5            # optimistic, ties to stand_still: every skill gets tried where waiting failed
+  explore_wait_share: 0.5   # exploring starts: half the shots stand still up to a random moment ...
+  explore_wait_max_s: 1.5   # ... uniform in [0, 1.5] s
+  epsilon_start: 0.05       # a random allowed action at this share of the decisions ...
+  epsilon_end: 0.01         # ... falling linearly to this over 1200 shots
   epsilon_decay_episodes: 1200
+  state:
+    impact_edges_m: [0.1, 0.2, 0.32, 0.46, 0.62, 0.8]   # |impact - keeper y|, + a bucket for no estimate
+    time_edges_s: [0.3, 0.55, 0.8, 1.1, 1.5, 2.0]        # to the keeper's line, + a bucket for stops first

@@ -71,6 +71,21 @@ def test_mirrored_actions_swap_left_and_right_and_nothing_else():
     assert list(MIRRORED[MIRRORED]) == list(range(len(KEEPER_ACTIONS)))
 
 
+def test_the_menu_is_keeper_skills_on_both_sides_and_bounds_the_choice():
+    with pytest.raises(ValueError, match="not dive_right"):
+        LearnedKeeperConfig(actions=("stand_still", "dive_left"))
+    with pytest.raises(ValueError, match="stand_still among them"):
+        LearnedKeeperConfig(actions=("dive_left", "dive_right"))
+    keeper = LearnedKeeper(LearnedKeeperConfig(actions=("stand_still", "dive_left", "dive_right")), learning=True)
+    keeper.reset(np.random.default_rng(0))
+    keeper.settings = keeper.settings.model_copy(update={"epsilon_start": 1.0, "epsilon_end": 1.0})
+    chosen = set()
+    for _ in range(60):
+        chosen.add(KEEPER_ACTIONS[keeper.act(None, info())])
+        keeper._held = None
+    assert chosen == {"stand_still", "dive_left", "dive_right"}
+
+
 def test_values_are_running_means_with_the_initial_value_as_one_target():
     table = MeanQTable((1, 1), min_alpha=0.01, initial_q=1.0)
     for reward in (-1.0, -1.0, 1.0):
@@ -100,6 +115,37 @@ def test_a_learning_keeper_waits_while_its_state_holds_and_learns_every_decision
     far_state = keeper.discretiser.state(far)[0]
     assert keeper.table.values(far_state)[still] == pytest.approx(0.5 + (0.85 - 0.5) / 2)  # the outcome reached it
     assert keeper.episodes == 1
+
+
+def test_an_optimistic_learner_waits_on_ties_and_played_takes_only_skills_it_tried():
+    keeper = LearnedKeeper(LearnedKeeperConfig(epsilon_start=0.0, epsilon_end=0.0, initial_q=1.0), learning=True)
+    keeper.reset(np.random.default_rng(0))
+    shot = info(offset=0.3, ahead=0.3)
+    state = keeper.discretiser.state(shot)[0]
+    assert keeper.table.values(state)[0] == 1.0 and keeper.act(None, shot) == keeper_action("stand_still")
+    keeper.end_episode(-1.0)  # waiting there conceded: now an untried skill looks better
+    assert keeper.table.values(state)[0] == 0.0
+    keeper.reset(np.random.default_rng(0))
+    assert keeper.act(None, shot) == keeper_action("strafe_left")  # the first untried one, still at +1
+    keeper.learning = False
+    keeper.reset(np.random.default_rng(0))
+    assert keeper.act(None, shot) == keeper_action("stand_still")  # played: untried skills are not taken
+
+
+def test_exploring_starts_stand_still_up_to_a_random_moment_only_while_learning():
+    settings = LearnedKeeperConfig(explore_wait_share=1.0, explore_wait_max_s=1.0, epsilon_start=0, epsilon_end=0)
+    keeper = LearnedKeeper(settings, learning=True)
+    shot = info(offset=0.3, ahead=0.3)
+    keeper.table.q[keeper.discretiser.state(shot)[0]][keeper_action("dive_left")] = 0.9
+    keeper.reset(np.random.default_rng(4))
+    wait = keeper._wait_until_s
+    assert 0.0 < wait < 1.0
+    assert keeper.act(None, {**shot, "time_s": wait - 0.01}) == keeper_action("stand_still")
+    keeper._held = None
+    assert keeper.act(None, {**shot, "time_s": wait + 0.01}) == keeper_action("dive_left")
+    keeper.learning = False
+    keeper.reset(np.random.default_rng(4))
+    assert keeper._wait_until_s == 0.0
 
 
 def test_a_keeper_loads_from_its_card_and_a_damaged_one_is_refused_in_one_line(tmp_path, capsys, monkeypatch):

@@ -2,17 +2,26 @@
 
 Its state (``robosoccer.learning.keeper_state``) is its posture, how far from it the perceived impact
 point lies and how long the ball takes to reach its line under the rolling law, always seen from the
-side the ball comes to, so the table is shared by both sides. Every keeper skill is an action (the
-action mask says which are allowed). Nothing of keeper_rules is in it: when to dive, to which side, or
+side the ball comes to, so the table is shared by both sides. Its actions are the keeper skills of its
+menu (``LearnedKeeperConfig.actions``, under the action mask): by default stand_still, the strafes, the
+dives and stand_up; forward, backward and the rolls are for clearing a slow ball near it, and each skill
+in the menu costs exploration in every state. Nothing of keeper_rules is in it: when to dive, to which side, or
 to hold is what the table learnt from the env's rewards on training shots.
 
 One MDP step: standing still lasts until the state changes (as keeper_q's ``hold_until_state_changes``),
 so waiting is a move to the next, later state. Learning: Q-learning with gamma = 1 and each value the
 running mean of its targets; the episode's transitions are kept and updated backwards when it ends,
-so the outcome reaches every decision of the shot at once. Greedy, it takes the best allowed action and
-of equal values the first (stand_still): an action the table knows nothing better of is not taken.
-Exploring, it takes a random allowed action with probability epsilon, falling linearly over the
-training shots (``LearnedKeeperConfig``), so a dive gets tried at every moment of a shot.
+so the outcome reaches every decision of the shot at once.
+
+Exploration is optimism: every value starts at ``initial_q`` (+1, a save) counted as one target, and of
+equal values the first action, stand_still, is taken. So a keeper that knows nothing waits; where
+waiting has turned out worse than a save, it tries an untried skill, and each (state, skill) gets tried
+until its mean says otherwise. A small epsilon (a random allowed action) falls linearly over the
+training shots (``LearnedKeeperConfig``). Exploring starts: half the training shots stand still up to a
+random moment before the keeper acts on its own, so waiting gets tried early in a shot even once an
+early dive looks better (else a blind dive at the kick, worth its mean over all shots, would shut out
+the later states whose values make waiting worthwhile). Played (not learning), it is greedy over the skills it has
+tried in that state, stand_still always among them.
 """
 
 from __future__ import annotations
@@ -25,6 +34,7 @@ import numpy as np
 from robosoccer.config.keeper_learned import LearnedKeeperConfig
 from robosoccer.files import PolicyFileError, card_section, read_policy_card, write_card
 from robosoccer.learning.keeper_state import MIRRORED, KeeperTableError, LearnedDiscretiser, MeanQTable
+from robosoccer.spec import KEEPER_ACTIONS
 
 STAND_STILL = 0
 TRAIN_WITH = "robosoccer train keeper_learned --config configs/keeper_learned.yaml"
@@ -43,6 +53,7 @@ class LearnedKeeper:
         self.table = table or MeanQTable(self.discretiser.shape, s.min_alpha, s.gamma, s.initial_q)
         if self.table.shape != self.discretiser.shape:
             raise KeeperTableError(f"table of shape {self.table.shape}, the state space is {self.discretiser.shape}")
+        self.menu = np.isin(KEEPER_ACTIONS, s.actions)  # the skills it may choose, on both sides
         self.learning = learning
         self.episodes = 0  # training shots ended, for epsilon
         self.rng = np.random.default_rng(0)
@@ -50,11 +61,16 @@ class LearnedKeeper:
         self._episode: list[tuple[tuple[int, ...], int, np.ndarray]] = []
         self._held: tuple[int, ...] | None = None
         self._last: dict[str, Any] = {}
+        self._wait_until_s = 0.0
 
     def reset(self, rng: np.random.Generator) -> None:
         self.rng = rng
         self._episode = []
         self._held = None
+        s = self.settings
+        self._wait_until_s = 0.0  # exploring starts: the table's early waits get tried, whatever it prefers
+        if self.learning and rng.random() < s.explore_wait_share:
+            self._wait_until_s = float(rng.uniform(0.0, s.explore_wait_max_s))
 
     def epsilon(self) -> float:
         s = self.settings
@@ -67,14 +83,19 @@ class LearnedKeeper:
         state, mirrored = self.discretiser.state(info)
         if self._held == state:
             return STAND_STILL  # standing still goes on until the state changes
-        mask = np.asarray(info["action_mask"])
+        mask = np.asarray(info["action_mask"]).astype(bool) & self.menu
         if mirrored:
             mask = mask[MIRRORED]
         values = self.table.values(state)
         allowed = np.flatnonzero(mask)
-        if self.learning and self.rng.random() < self.epsilon():
+        if self.learning and info.get("time_s", 0.0) < self._wait_until_s:
+            action = STAND_STILL
+        elif self.learning and self.rng.random() < self.epsilon():
             action = int(self.rng.choice(allowed))
         else:
+            if not self.learning:  # played, only what it has tried (stand_still always)
+                tried = allowed[(self.table.visits[state][allowed] > 0) | (allowed == STAND_STILL)]
+                allowed = tried if tried.size else allowed
             action = int(allowed[np.argmax(values[allowed])])  # ties: the first, stand_still
         self._episode.append((state, action, mask))
         self._held = state if action == STAND_STILL else None

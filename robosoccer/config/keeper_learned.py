@@ -17,6 +17,7 @@ from robosoccer.config.env import PenaltyEnvConfig
 from robosoccer.config.keeper import KeeperRulesConfig
 from robosoccer.config.presets import KEEPER_DRILL, EnvPresetModel
 from robosoccer.sim.materials import CARPET_DECELERATION_MPS2
+from robosoccer.spec.actions import KEEPER_ACTIONS
 
 LEARNED_DRILL = {**KEEPER_DRILL, "reward_profile": "sparse"}
 LAUNCHED_SKILL = {"action_mode": "skill", "shooter": "launcher"}
@@ -31,11 +32,11 @@ class LearnedStateConfig(StrictModel):
     """The buckets of keeper_learned's state (n edges -> n + 1 buckets)."""
 
     impact_edges_m: tuple[float, ...] = Field(
-        (0.05, 0.12, 0.2, 0.28, 0.36, 0.46, 0.58, 0.72, 0.9),
+        (0.1, 0.2, 0.32, 0.46, 0.62, 0.8),
         description="|perceived impact point - keeper y|; one more bucket for no impact estimate",
     )
     time_edges_s: tuple[float, ...] = Field(
-        (0.25, 0.45, 0.65, 0.85, 1.05, 1.3, 1.6, 2.0, 2.6),
+        (0.3, 0.55, 0.8, 1.1, 1.5, 2.0),
         description="the ball's time to the keeper's line; one more bucket for a ball that stops first",
     )
     deceleration_mps2: float = Field(
@@ -57,12 +58,36 @@ class LearnedKeeperConfig(StrictModel):
     backwards at its end."""
 
     gamma: float = Field(1.0, ge=0, le=1, description="per decision; the reward comes only at the end")
-    initial_q: float = Field(0.0, ge=-1, le=1, description="every value before its first update")
-    min_alpha: float = Field(0.05, gt=0, le=1, description="the step never falls below this")
-    epsilon_start: float = Field(0.15, ge=0, le=1, description="epsilon-greedy exploration at the first shot ...")
-    epsilon_end: float = Field(0.02, ge=0, le=1, description="... falling linearly to this")
+    initial_q: float = Field(
+        0.5, ge=-1, le=1, description="every value before its first update: optimistic, so each skill gets tried"
+    )
+    actions: tuple[str, ...] = Field(
+        ("stand_still", "strafe_left", "strafe_right", "dive_left", "dive_right", "stand_up"),
+        description="the skills it may choose (with the action mask); both sides of each, stand_still among them",
+    )
+    min_alpha: float = Field(
+        0.1, gt=0, le=1, description="the step never falls below this: bootstrapped targets change as it learns"
+    )
+    explore_wait_share: float = Field(
+        0.5, ge=0, le=1, description="training shots that first stand still until a random moment (exploring starts)"
+    )
+    explore_wait_max_s: float = Field(1.5, ge=0, description="that moment is uniform in [0, this] s of the shot")
+    epsilon_start: float = Field(0.05, ge=0, le=1, description="epsilon-greedy exploration at the first shot ...")
+    epsilon_end: float = Field(0.01, ge=0, le=1, description="... falling linearly to this")
     epsilon_decay_episodes: int = Field(1200, ge=1)
     state: LearnedStateConfig = LearnedStateConfig()
+
+    @model_validator(mode="after")
+    def _menu(self) -> LearnedKeeperConfig:
+        unknown = sorted(set(self.actions) - set(KEEPER_ACTIONS))
+        if unknown or "stand_still" not in self.actions:
+            raise ValueError(f"actions must be keeper skills with stand_still among them, got {list(self.actions)}")
+        swap = {"left": "right", "right": "left"}
+        for name in self.actions:
+            head, _, side = name.rpartition("_")
+            if side in swap and f"{head}_{swap[side]}" not in self.actions:
+                raise ValueError(f"actions has {name} but not {head}_{swap[side]}: the table serves both sides")
+        return self
 
 
 class LearnedKeeperTrainConfig(EnvPresetModel):
