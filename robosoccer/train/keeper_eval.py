@@ -47,9 +47,9 @@ def plan(config: KeeperEvalConfig, out: Path) -> list[Job]:
     for perception in config.perceptions:
         env = config.env.model_dump(mode="json")
         env["perception"]["mode"] = perception
-        for keeper in config.keepers:
-            for first in range(0, config.eval_shots, config.eval_chunk):
-                count = min(config.eval_chunk, config.eval_shots - first)
+        for first in range(0, config.eval_shots, config.eval_chunk):  # keepers side by side: a stopped run
+            count = min(config.eval_chunk, config.eval_shots - first)  # leaves them paired on its chunks
+            for keeper in config.keepers:
                 payload = {
                     "keeper": keeper,
                     "policy_file": config.policy_files.get(keeper),
