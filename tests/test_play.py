@@ -205,6 +205,8 @@ def test_every_shipped_config_validates_with_its_model():
         "shootout": models.ShootoutConfig,
         "keeper_q": models.KeeperTrainConfig,
         "keeper_dqn": models.KeeperTrainConfig,
+        "keeper_learned": models.LearnedKeeperTrainConfig,
+        "keeper_eval": models.KeeperEvalConfig,
         "kick_q": models.KickTrainConfig,
         "kick_policy": models.KickTrainConfig,
         "kick_ps": models.KickSearchConfig,
