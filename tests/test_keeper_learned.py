@@ -10,7 +10,6 @@ import pytest
 
 import robosoccer
 from robosoccer.agents.keeper_learned import LearnedKeeper
-from robosoccer.agents.registry import make_policy
 from robosoccer.cli import main
 from robosoccer.config import LearnedKeeperConfig, LearnedKeeperTrainConfig, LearnedStateConfig, validate
 from robosoccer.files import PolicyFileError
