@@ -21,6 +21,12 @@ from robosoccer.config.env import (
 )
 from robosoccer.config.fossel2010 import Fossel2010Config
 from robosoccer.config.keeper import DQNConfig, FosselStateConfig, KeeperRulesConfig, KeeperTrainConfig, QLearnerConfig
+from robosoccer.config.keeper_learned import (
+    KeeperEvalConfig,
+    LearnedKeeperConfig,
+    LearnedKeeperTrainConfig,
+    LearnedStateConfig,
+)
 from robosoccer.config.keeper_model import KeeperMeasureConfig
 from robosoccer.config.kick import (
     KickCompareConfig,
@@ -66,9 +72,13 @@ __all__ = [
     "DQNConfig",
     "DuelsConfig",
     "FosselStateConfig",
+    "KeeperEvalConfig",
     "KeeperMeasureConfig",
     "KeeperRulesConfig",
     "KeeperTrainConfig",
+    "LearnedKeeperConfig",
+    "LearnedKeeperTrainConfig",
+    "LearnedStateConfig",
     "QLearnerConfig",
     # the learned kick
     "KickCompareConfig",
