@@ -4,6 +4,7 @@ distances_m: [0.15, 1.5]
 angles_deg: [-30, 0, 30]
 shots_per_distance: 3
 chunk: 3
+opponents: [empty, keeper_rules]   # the full config has every shipped keeper
 max_cycles: 600
 striker:
   budget: 60

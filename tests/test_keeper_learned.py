@@ -166,6 +166,7 @@ def test_a_keeper_loads_from_its_card_and_a_damaged_one_is_refused_in_one_line(t
         ),
     }
     monkeypatch.setattr("robosoccer.files.POLICY_DIR", tmp_path)
+    _with_the_learned_kick(tmp_path)
     for case, damage in cases.items():
         keeper.save(tmp_path / "keeper_learned.npz", episodes=7, seed=1)
         damage()
@@ -176,6 +177,14 @@ def test_a_keeper_loads_from_its_card_and_a_damaged_one_is_refused_in_one_line(t
         )
         err = capsys.readouterr().err
         assert status == 2 and err.count("\n") == 1 and "keeper_learned" in err, case
+
+
+def _with_the_learned_kick(policy_dir):
+    """The striker's kick lies in the policies folder too: a test's own folder needs a copy."""
+    from robosoccer.resources import data_dir
+
+    for name in ("kick_ps.npz", "kick_ps.json", "kick_ps_model.json"):
+        (policy_dir / name).write_bytes((data_dir("policies") / name).read_bytes())
 
 
 def _tiny(episodes, **extra):
@@ -204,6 +213,7 @@ def test_a_resumed_training_equals_an_uninterrupted_one_and_its_policy_plays_a_d
     assert card["training"]["perceptions"] == ["truth", "noisy"] and card["seed"] == 2520
     # through the registry, in a duel against the scripted striker
     monkeypatch.setattr("robosoccer.files.POLICY_DIR", tmp_path / "parts")
+    _with_the_learned_kick(tmp_path / "parts")
     result = robosoccer.play_match(striker="striker_scripted", keeper="keeper_learned", duels=2, seed=3)
     assert sum(result.to_dict()["counts"].values()) == 2
 

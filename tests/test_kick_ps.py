@@ -138,12 +138,18 @@ def test_a_kick_told_how_hard_to_shoot_is_not_paid_the_goal_bonus():
 
     shipped = load_keyframe_kick(REPO / "policies" / "kick_ps.npz")
     env = KickEnv(shipped.env)
+
+    def goal_terms(options):
+        _, info = env.reset(seed=0, options=options)
+        start, terms, done = np.asarray(info["joint_targets_rad"]), [], False
+        while not done:
+            _, _, done, _, info = env.step(start + shipped.kick.offsets(1.0, env.t * env.dt_s + env.dt_s))
+            terms.append(info["reward_terms"]["goal"])
+        return info["outcome"], sum(terms)
+
     try:
-        free = play(env, shipped.kick, 1.0, seed=0)
-        told = play(env, shipped.kick, 1.0, seed=0, wanted_speed_mps=free.top_speed_mps)
-        assert free.outcome == told.outcome == "goal"  # the same kick from the same start
-        bonus = env.config.reward.goal_bonus
-        assert told.reward == pytest.approx(free.reward - bonus, abs=1e-6)  # the shot is paid the same
+        assert goal_terms(None) == ("goal", env.config.reward.goal_bonus)
+        assert goal_terms({"wanted_speed_mps": 2.9}) == ("goal", 0.0)  # the same kick, the same goal, no bonus
     finally:
         env.close()
 

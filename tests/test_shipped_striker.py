@@ -21,7 +21,10 @@ def test_the_card_names_its_run_and_its_final_evaluation():
 
 @pytest.mark.slow
 def test_the_shipped_striker_scores_against_keeper_rules():
-    env = PenaltyEnv(action_mode="skill", max_cycles=600)
+    # striker_q was trained by self-play with kick_left: its menu of aims and powers is that kick's
+    from robosoccer.config import PenaltyEnvConfig
+
+    env = PenaltyEnv(PenaltyEnvConfig(action_mode="skill", kick_controller="scripted"), max_cycles=600)
     try:
         striker, keeper = make_policy("striker_q", env, STRIKER), make_policy("keeper_rules", env, KEEPER)
         result = play_duels(env, striker, keeper, 3, seed=1_100_000)

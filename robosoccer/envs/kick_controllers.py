@@ -162,6 +162,7 @@ class KeyframeKickController:
             return self.targets
         if self.t < self.steps and self.cycle % self.every == 0:
             offsets = self.kick.offsets(self.power, (self.t + 1) * self.decision_dt)
+            self.targets = self.targets.copy()  # a new array per decision: a caller may keep the last one
             self.targets[LEG] = np.clip(self.start_leg + offsets, ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG])
             self.t += 1
         self.cycle += 1
@@ -221,6 +222,7 @@ class LearnedKick:
             state = (*self.buckets.index(robot.joint_positions()[LEG]), self.t)
             action = self.learner.greedy(state, self.buckets.supported(self.leg_targets), self.rng)
             self.leg_targets, _ = self.buckets.move(self.leg_targets, KICK_ACTIONS[action])
+            self.targets = self.targets.copy()  # a new array per decision: a caller may keep the last one
             self.targets[LEG] = self.leg_targets
             self.t += 1
         self.cycle += 1
