@@ -134,7 +134,6 @@ def test_the_wanted_speed_pays_a_shot_up_to_that_speed_and_takes_the_excess_off(
 
 def test_a_kick_told_how_hard_to_shoot_is_not_paid_the_goal_bonus():
     from robosoccer.learning.kick_keyframes import load_keyframe_kick
-    from robosoccer.train.kick_search import play
 
     shipped = load_keyframe_kick(REPO / "policies" / "kick_ps.npz")
     env = KickEnv(shipped.env)

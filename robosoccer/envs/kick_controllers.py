@@ -29,6 +29,7 @@ from typing import Protocol
 
 import numpy as np
 
+from robosoccer.config import KickEnvConfig
 from robosoccer.envs.kick_scene import LEG, balance_motion
 from robosoccer.files import PolicyFileError, card_path, learned_kick_path
 from robosoccer.learning.kick_keyframes import POLICY as KEYFRAME_POLICY
@@ -112,39 +113,33 @@ def read_card_policy(path: Path) -> object:
     return card.get("policy") if isinstance(card, dict) else None
 
 
-class KeyframeKickController:
-    """A ``kick_ps`` keyframe kick, played as it was found in Kick-v0's ``targets`` variant: the balance
-    keyframes of kick_left, then at each of ``learner_steps`` decisions (``decision_hz``) the leg's
-    commanded angles at the take-over plus the keyframes' offsets at the decision's end, at the set-up's
-    power; then the targets hold."""
+class _TakeOverKick:
+    """What both learned kicks share, as Kick-v0 plays them: kick_left's first ``balance_keyframes``
+    keyframes, then ``learner_steps`` decisions at ``decision_hz`` (every ``every`` control steps), each
+    setting the leg's commanded angles (``_decide``); then the targets hold."""
 
     name: str = "learned"
 
-    def __init__(self, loaded: LoadedKick, control_dt_s: float) -> None:
-        env = loaded.env
+    def __init__(self, env: KickEnvConfig, control_dt_s: float) -> None:
         control_hz = round(1.0 / control_dt_s)
         if control_hz % env.decision_hz:
             raise PolicyFileError(
                 f"the learned kick decides at {env.decision_hz} Hz, which must divide the env's control rate "
                 f"({control_hz} Hz)"
             )
-        self.kick = loaded.kick
-        self.card = loaded.card
         self.dt = control_dt_s
         self.every = control_hz // env.decision_hz
         self.decision_dt = 1.0 / env.decision_hz
         self.steps = env.learner_steps
         self.balance = balance_motion(env.balance_keyframes)
-        self.ball_offset: tuple[float, float] | None = (env.robot_behind_m, env.robot_right_m)
-        self.heading_offset_rad = math.radians(float(loaded.card.get("stance_yaw_deg", 0.0)))
+        self.ball_offset: tuple[float, float] | None = (env.robot_behind_m, env.robot_right_m)  # (forward, left)
         self.player = MotionPlayer()
-        self.power = 1.0
         self.cycle = 0
         self.t = 0
-        self.start_leg = np.zeros(len(LEG))
+        self.leg_targets = np.zeros(len(LEG))  # the leg's commanded angles, from the take-over on
+        self.take_over = np.zeros(len(LEG))  # the leg's commanded angles when the balance phase ended
 
     def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None:
-        self.power = validated_power(power)
         self.player.start(self.balance, targets)
         self.targets = np.asarray(targets, dtype=np.float64).copy()
         self.cycle = 0
@@ -154,76 +149,68 @@ class KeyframeKickController:
     def done(self) -> bool:
         return self.player.done and self.t >= self.steps
 
-    def step(self, robot: Nao) -> np.ndarray:
-        if not self.player.done:
-            self.targets = self.player.step(self.dt)
-            if self.player.done:
-                self.start_leg = self.targets[LEG].copy()
-            return self.targets
-        if self.t < self.steps and self.cycle % self.every == 0:
-            offsets = self.kick.offsets(self.power, (self.t + 1) * self.decision_dt)
-            self.targets = self.targets.copy()  # a new array per decision: a caller may keep the last one
-            self.targets[LEG] = np.clip(self.start_leg + offsets, ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG])
-            self.t += 1
-        self.cycle += 1
-        return self.targets
-
-
-class LearnedKick:
-    name: str = "learned"
-    heading_offset_rad: float = 0.0
-
-    def __init__(self, learner: KickLearner, control_dt_s: float) -> None:
-        env = learner.env_settings
-        control_hz = round(1.0 / control_dt_s)
-        if control_hz % env.decision_hz:
-            raise PolicyFileError(
-                f"the learned kick decides at {env.decision_hz} Hz, which must divide the env's control rate "
-                f"({control_hz} Hz)"
-            )
-        self.learner = learner
-        self.dt = control_dt_s
-        self.every = control_hz // env.decision_hz
-        self.steps = env.learner_steps
-        self.buckets = JointBuckets(ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG], env.buckets)
-        self.balance = balance_motion(env.balance_keyframes)
-        self.ball_offset: tuple[float, float] | None = (
-            env.robot_behind_m,
-            env.robot_right_m,
-        )  # the ball (forward, left) of the torso
-        self.player = MotionPlayer()
-        self.cycle = 0
-        self.t = 0
-        self.leg_targets = np.zeros(len(LEG))  # the learner's commanded leg angles, set when balanced
-
-    @classmethod
-    def load(cls, name_or_path: str, control_dt_s: float) -> LearnedKick:
-        return cls(KickLearner.load(learned_kick_path(name_or_path)), control_dt_s)
-
-    def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None:
-        self.player.start(self.balance, targets)
-        self.targets = np.asarray(targets, dtype=np.float64).copy()
-        self.rng = np.random.default_rng(seed)
-        self.cycle = 0
-        self.t = 0
-
-    @property
-    def done(self) -> bool:
-        return self.player.done and self.t >= self.steps
+    def _decide(self, robot: Nao) -> np.ndarray:
+        """The leg's commanded angles after decision ``self.t``."""
+        raise NotImplementedError
 
     def step(self, robot: Nao) -> np.ndarray:
         """The targets for the next control step."""
         if not self.player.done:
             self.targets = self.player.step(self.dt)
             if self.player.done:
-                self.leg_targets = self.targets[LEG].copy()
+                self.take_over = self.targets[LEG].copy()
+                self.leg_targets = self.take_over.copy()
             return self.targets
         if self.t < self.steps and self.cycle % self.every == 0:
-            state = (*self.buckets.index(robot.joint_positions()[LEG]), self.t)
-            action = self.learner.greedy(state, self.buckets.supported(self.leg_targets), self.rng)
-            self.leg_targets, _ = self.buckets.move(self.leg_targets, KICK_ACTIONS[action])
+            self.leg_targets = self._decide(robot)
             self.targets = self.targets.copy()  # a new array per decision: a caller may keep the last one
             self.targets[LEG] = self.leg_targets
             self.t += 1
         self.cycle += 1
         return self.targets
+
+
+class KeyframeKickController(_TakeOverKick):
+    """A ``kick_ps`` keyframe kick, played as it was found in Kick-v0's ``targets`` variant: at each
+    decision the leg's commanded angles at the take-over plus the keyframes' offsets at the decision's
+    end, at the set-up's power."""
+
+    def __init__(self, loaded: LoadedKick, control_dt_s: float) -> None:
+        super().__init__(loaded.env, control_dt_s)
+        self.kick = loaded.kick
+        self.card = loaded.card
+        self.heading_offset_rad = math.radians(float(loaded.card.get("stance_yaw_deg", 0.0)))
+        self.power = 1.0
+
+    def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None:
+        self.power = validated_power(power)
+        super().start(targets, power, seed)
+
+    def _decide(self, robot: Nao) -> np.ndarray:
+        offsets = self.kick.offsets(self.power, (self.t + 1) * self.decision_dt)
+        return np.clip(self.take_over + offsets, ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG])
+
+
+class LearnedKick(_TakeOverKick):
+    """A ``kick_q`` table: at each decision the greedy supported move for the leg's measured buckets and
+    the time step (ties drawn from a Generator seeded at ``start``)."""
+
+    heading_offset_rad: float = 0.0
+
+    def __init__(self, learner: KickLearner, control_dt_s: float) -> None:
+        super().__init__(learner.env_settings, control_dt_s)
+        self.learner = learner
+        self.buckets = JointBuckets(ACTUATED_LOWER_RAD[LEG], ACTUATED_UPPER_RAD[LEG], learner.env_settings.buckets)
+
+    @classmethod
+    def load(cls, name_or_path: str, control_dt_s: float) -> LearnedKick:
+        return cls(KickLearner.load(learned_kick_path(name_or_path)), control_dt_s)
+
+    def start(self, targets: np.ndarray, power: float = 1.0, seed: int = 0) -> None:
+        self.rng = np.random.default_rng(seed)
+        super().start(targets, power, seed)
+
+    def _decide(self, robot: Nao) -> np.ndarray:
+        state = (*self.buckets.index(robot.joint_positions()[LEG]), self.t)
+        action = self.learner.greedy(state, self.buckets.supported(self.leg_targets), self.rng)
+        return self.buckets.move(self.leg_targets, KICK_ACTIONS[action])[0]
