@@ -220,3 +220,18 @@ def test_a_kicks_stance_turns_the_approach_pose_and_keeps_the_ball_at_the_foot()
         dx, dy = ball[0] - x, ball[1] - y
         forward, left = math.cos(yaw) * dx + math.sin(yaw) * dy, -math.sin(yaw) * dx + math.cos(yaw) * dy
         assert (forward, left) == pytest.approx((0.153, 0.049))
+
+
+def test_an_experiment_directory_accepts_its_config_written_before_a_setting_was_added(tmp_path):
+    import yaml
+
+    from robosoccer.config import KickCompareConfig
+    from robosoccer.train.runs import RunDirError, claim_experiment_dir
+
+    config = KickCompareConfig(trials=3)
+    older = config.model_dump(mode="json")
+    del older["hold_s"]  # as a run started before hold_s existed wrote it: the default is implied
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump(older, sort_keys=False))
+    assert claim_experiment_dir(tmp_path, config, 1) == tmp_path
+    with pytest.raises(RunDirError, match="another config"):
+        claim_experiment_dir(tmp_path, KickCompareConfig(trials=4), 1)

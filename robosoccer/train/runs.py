@@ -75,10 +75,19 @@ def claim_experiment_dir(out: str | Path, config, workers: int) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     config_path = out / "config.yaml"
     text = yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False)
-    if config_path.exists() and config_path.read_text() != text:
+    if config_path.exists() and config_path.read_text() != text and not _same_config(config_path, config):
         raise RunDirError(f"{out} holds an experiment with another config: pick a new --out directory or delete it")
     write_atomically(config_path, text.encode())
     return out
+
+
+def _same_config(path: Path, config) -> bool:
+    """Whether the config a run directory holds is ``config`` once read with its model: a setting added
+    to the model since keeps its default, so the run can go on."""
+    try:
+        return type(config).model_validate(yaml.safe_load(path.read_text())) == config
+    except (ValueError, yaml.YAMLError):
+        return False
 
 
 def source_commit() -> str:
