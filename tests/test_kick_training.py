@@ -177,3 +177,15 @@ def test_the_kick_comparison_plays_both_kicks_from_the_same_start(tmp_path):
     assert table["learned"]["trials"] == 2 and table["learned"]["kicks"] == 4
     assert table["scripted"]["power_sweep"][0]["ball_speed_mps"] < table["scripted"]["ball_speed_mps"]
     assert all(r.outcome in {"goal", "wide", "short", "timeout"} for r in results)
+
+
+@pytest.mark.slow
+def test_a_run_saved_before_a_setting_was_added_resumes(tmp_path):
+    train_kick(tiny(3), tmp_path / "run", progress=False)
+    progress_path = tmp_path / "run" / "progress.json"
+    progress = json.loads(progress_path.read_text())
+    del progress["config"]["env"]["ball_noise_m"]  # as a run started before the setting existed saved it
+    progress_path.write_text(json.dumps(progress))
+    assert train_kick(tiny(5), tmp_path / "run", progress=False).episodes == 5
+    with pytest.raises(RunDirError, match="another config"):
+        train_kick(tiny(6, seed=9), tmp_path / "run", progress=False)

@@ -139,6 +139,19 @@ def training_state_path(run_dir: Path) -> Path:
     return run_dir / "checkpoint" / "training_state.safetensors"
 
 
+def _same_settings(saved: dict[str, Any], config: Any) -> bool:
+    """Whether a run's saved config (less its episode count) is ``config``'s, read with today's model: a
+    setting added to the model since keeps its default, so the run can go on."""
+    wanted = config.model_dump(mode="json", exclude={"episodes"})
+    if saved == wanted:
+        return True
+    try:
+        read = type(config).model_validate({**saved, **config.model_dump(mode="json", include={"episodes"})})
+    except ValueError:
+        return False
+    return read.model_dump(mode="json", exclude={"episodes"}) == wanted
+
+
 def resume(course: Course, run_dir: Path) -> None:
     """Take up the run in ``run_dir``, if any: its record and the learner of its last checkpoint."""
     progress_path = run_dir / "progress.json"
@@ -151,7 +164,7 @@ def resume(course: Course, run_dir: Path) -> None:
     except (ValueError, KeyError, TypeError) as error:
         raise RunDirError(f"{progress_path}: damaged ({error}); delete the run directory to start afresh") from None
     saved_config.pop("episodes", None)  # the same run may be extended to more episodes
-    if saved_config != course.config.model_dump(mode="json", exclude={"episodes"}):
+    if not _same_settings(saved_config, course.config):
         raise RunDirError(f"{run_dir} holds a run with another config: pick a new --out directory or delete it")
     course.record = record
     if record.episodes_done:
