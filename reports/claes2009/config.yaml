@@ -25,6 +25,7 @@ env:
   ball_spot: centre
   robot_behind_m: 0.153
   robot_right_m: 0.049
+  robot_yaw_offset_deg: 0.0
   balance_keyframes: 2
   buckets: 10
   decision_hz: 30
@@ -32,6 +33,8 @@ env:
   hold_s: 0.5
   roll_max_s: 8.0
   pose_noise_rad: 0.0
+  ball_noise_m: 0.0
+  actions: moves
   fall_tilt_deg: 45.0
   reward_profile: claes2009
   reward:
