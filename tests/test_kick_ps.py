@@ -3,6 +3,7 @@ search (resumable) and the controller that plays it in the duel: power in, ball 
 
 from __future__ import annotations
 
+import csv
 import json
 from pathlib import Path
 
@@ -153,16 +154,19 @@ def test_a_kick_told_how_hard_to_shoot_is_not_paid_the_goal_bonus():
         env.close()
 
 
-def tiny_search(seed: int = 0) -> KickSearchConfig:
+def tiny_search(seed: int = 0, **settings: int) -> KickSearchConfig:
     return KickSearchConfig(
-        seed=seed,
-        population=4,
-        elite=2,
-        generations_full=2,
-        generations_power=1,
-        episodes_per_candidate=1,
-        validation_episodes=1,
-        env=KickEnvConfig(actions="targets", pose_noise_rad=0.02, learner_steps=15, hold_s=0.2, roll_max_s=1.0),
+        **{
+            "seed": seed,
+            "population": 4,
+            "elite": 2,
+            "generations_full": 2,
+            "generations_power": 1,
+            "episodes_per_candidate": 1,
+            "validation_episodes": 1,
+            "env": KickEnvConfig(actions="targets", pose_noise_rad=0.02, learner_steps=15, hold_s=0.2, roll_max_s=1.0),
+            **settings,
+        }
     )
 
 
@@ -193,6 +197,54 @@ def test_a_search_stopped_after_a_generation_resumes_to_the_same_kick(tmp_path, 
         for d in ("whole", "parts")
     ]
     assert rows[0] == rows[1] and len(rows[0]) == 1 + 3
+
+
+@pytest.mark.slow
+def test_the_best_opening_goes_on_where_it_stopped_and_a_single_one_is_the_plain_search(tmp_path, monkeypatch):
+    from robosoccer.train import kick_search
+
+    plain = kick_search.search_kick(tiny_search(), tmp_path / "plain", progress=False)
+    one = kick_search.search_kick(tiny_search(openings=1, opening_generations=1, generations_full=1), tmp_path / "one")
+    assert plain.policy_path is not None and one.policy_path is not None
+    a, b = load_keyframe_kick(plain.policy_path).kick, load_keyframe_kick(one.policy_path).kick
+    assert np.array_equal(a.full, b.full) and np.array_equal(a.soft, b.soft)
+
+    config = tiny_search(openings=3, opening_generations=1, generations_full=1)
+    validated: list[float] = []
+    original = kick_search.KickSearch.validate
+
+    def record(self, state, x):
+        figures = original(self, state, x)
+        if state.stage == "full" and state.opening < 3:
+            validated.append(figures["mean_return"])
+        return figures
+
+    monkeypatch.setattr(kick_search.KickSearch, "validate", record)
+    three = kick_search.search_kick(config, tmp_path / "three", progress=False)
+    saved = json.loads((tmp_path / "three" / "progress.json").read_text())
+    openings = [v for v in saved["validations"] if v["stage"] == "opening"]
+    assert [v["opening"] for v in openings] == [0, 1, 2]
+    best = [max(validated[2 * k : 2 * k + 2]) for k in range(3)]  # each opening's mean and best candidate
+    assert openings[-1]["goes_on"] == int(np.argmax(best))
+    state = saved["state"]
+    winner = state["openings"][openings[-1]["goes_on"]]
+    assert winner["validated_return"] == max(best)
+    assert len(state["openings"]) == 3 and state["line"] == openings[-1]["goes_on"]
+    with (tmp_path / "three" / "curve.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert [(r["stage"], r["opening"], r["generation"]) for r in rows] == [
+        ("full", "0", "1"),
+        ("full", "1", "1"),
+        ("full", "2", "1"),
+        ("full", str(state["line"]), "2"),
+        ("power", "", "1"),
+    ]
+    assert three.policy_path is not None
+
+
+def test_openings_without_generations_are_refused():
+    with pytest.raises(ValueError, match="opening_generations"):
+        tiny_search(openings=3)
 
 
 def test_a_search_with_another_config_in_the_same_directory_is_refused(tmp_path):

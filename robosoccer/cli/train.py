@@ -78,9 +78,16 @@ def _summarise_kick(summary: Any, wall_s: float) -> str:
 
 def _announce_kick_ps(config: KickSearchConfig, out: Path) -> str:
     return (
-        f"searching kick_ps (cross-entropy, {config.population} candidates, {config.generations_full} + "
-        f"{config.generations_power} generations, seed {config.seed}) in {out}"
+        f"searching kick_ps (cross-entropy, {config.population} candidates, {_kick_ps_stages(config)}, "
+        f"seed {config.seed}) in {out}"
     )
+
+
+def _kick_ps_stages(config: KickSearchConfig) -> str:
+    stages = f"{config.generations_full} + {config.generations_power} generations"
+    if config.opening_generations == 0:
+        return stages
+    return f"{config.openings} openings of {config.opening_generations}, then {stages}"
 
 
 def _summarise_kick_ps(summary: Any, wall_s: float) -> str:

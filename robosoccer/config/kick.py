@@ -123,7 +123,10 @@ class KickSearchConfig(StrictModel):
     keyframes, the full ones fixed, scored at each of ``powers`` with the shot paid for hitting the
     wanted speed, ``power`` times the full kick's mean top speed. Every generation samples
     ``population`` candidates around the mean, scores each on the same ``episodes_per_candidate``
-    noisy starts, and refits the mean and spread to the best ``elite``.
+    noisy starts, and refits the mean and spread to the best ``elite``. With ``openings`` > 1 the full
+    stage opens with that many searches of ``opening_generations`` each, every one from the still leg
+    with its own random stream; the one that validates best goes on where it stopped for
+    ``generations_full`` more.
     """
 
     seed: int = Field(0, ge=0)
@@ -143,6 +146,12 @@ class KickSearchConfig(StrictModel):
         0.6, ge=0, lt=1, description="the share of the old spread kept at each refit (0: the elite's alone)"
     )
     sigma_floor: float = Field(0.02, ge=0, le=0.5, description="the spread never shrinks below this fraction")
+    openings: int = Field(
+        1, ge=1, le=16, description="independent searches that open the full stage, each from the still leg"
+    )
+    opening_generations: int = Field(
+        0, ge=0, le=1000, description="generations of each opening; the best on validation goes on"
+    )
     validation_episodes: int = Field(10, ge=1, le=200, description="noisy starts that choose each stage's result")
     validation_seed: int = Field(7, ge=0)
     env: KickEnvConfig = Field(default_factory=_search_env)
@@ -153,6 +162,8 @@ class KickSearchConfig(StrictModel):
             raise ValueError(f"elite ({self.elite}) must be smaller than population ({self.population})")
         if any(not 0.0 <= p < 1.0 for p in self.powers):
             raise ValueError(f"powers must each lie in [0, 1), got {self.powers}")
+        if self.openings > 1 and self.opening_generations == 0:
+            raise ValueError(f"openings ({self.openings}) need opening_generations > 0")
         if self.env.actions != "targets":
             raise ValueError("env.actions must be 'targets': the keyframe kick commands angles")
         return self

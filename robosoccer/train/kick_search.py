@@ -12,12 +12,22 @@ random numbers, so candidates differ by what they do, not by their luck), and re
 spread to the ``elite`` best (the new spread keeps ``sigma_keep`` of the old, so it shrinks slowly, and
 stays above ``sigma_floor`` of its start). After each stage the
 mean and the best candidate seen are replayed on ``validation_episodes`` starts of ``validation_seed``
-and the better one is kept. Last, the stance: the heading that cancels the finished kick's mean direction
+and the better one is kept.
+
+Openings (``openings`` > 1): the full stage starts with that many independent searches of
+``opening_generations`` each, from the still leg, opening ``k`` with random stream ``[seed, 1, k]``
+(opening 0 with ``[seed, 1]``, the stream of a search without openings) and the same starts for the
+same generation. Each is validated like a stage; the best goes on exactly where it stopped (its mean,
+spread, best candidate and stream), so a search whose first opening wins is the search without
+openings. Why: one search from the still leg settles in one kind of kick within about ten generations
+and keeps it (docs/kick.md, the five seeds); several openings cost little and keep the best kind.
+
+Last, the stance: the heading that cancels the finished kick's mean direction
 error over the validation starts at full power (``stance_yaw_deg`` in the card; the robot kicks from it).
 
 The run directory: ``progress.json`` (the search's state after the last finished generation, the
-Generator's included, so a rerun resumes exactly where it stopped), ``curve.csv`` (one row per
-generation), ``validation.json`` and the policy ``kick_ps.npz`` + ``kick_ps.json``.
+Generator's included, so a rerun resumes exactly where it stopped, and every validation),
+``curve.csv`` (one row per generation) and the policy ``kick_ps.npz`` + ``kick_ps.json``.
 """
 
 from __future__ import annotations
@@ -26,7 +36,7 @@ import csv
 import json
 import math
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -42,6 +52,7 @@ from robosoccer.train.runs import one_run_at_a_time, source_commit
 
 CURVE_FIELDS = (
     "stage",
+    "opening",
     "generation",
     "episodes",
     "mean_return",
@@ -108,6 +119,10 @@ class SearchState:
     wall_s: float
     rng: dict[str, Any]
     stance_yaw_deg: float | None = None  # measured once the search is done
+    opening: int = 0  # the full stage's opening being searched (config.openings once the winner goes on)
+    line: int = 0  # the opening whose search this is (the winner's, once it goes on)
+    openings: list[dict[str, Any]] = field(default_factory=list)  # each finished opening, to go on from
+    curve_rows: int | None = None  # rows of curve.csv the state has finished (None: a run before openings)
 
 
 def _start_state(config: KickSearchConfig) -> SearchState:
@@ -116,7 +131,7 @@ def _start_state(config: KickSearchConfig) -> SearchState:
     sigma = np.empty_like(mean)
     sigma[:, 0] = config.sigma_duration_s
     sigma[:, 1:] = np.where(roll, config.sigma_roll_rad, config.sigma_pitch_rad)
-    rng = np.random.default_rng([config.seed, 1])
+    rng = np.random.default_rng(_opening_stream(config, 0))
     return SearchState(
         "full",
         0,
@@ -129,7 +144,30 @@ def _start_state(config: KickSearchConfig) -> SearchState:
         0,
         0.0,
         dict(rng.bit_generator.state),
+        opening=0 if config.opening_generations > 0 else config.openings,
+        curve_rows=0,
     )
+
+
+def _opening_stream(config: KickSearchConfig, opening: int) -> list[int]:
+    return [config.seed, 1] if opening == 0 else [config.seed, 1, opening]
+
+
+def stage_generations(config: KickSearchConfig, state: SearchState) -> int:
+    """The generation at which the state's stage (or the full stage's opening) ends."""
+    if state.stage == "power":
+        return config.generations_power
+    if in_opening(config, state):
+        return config.opening_generations
+    return config.opening_generations + config.generations_full
+
+
+def in_opening(config: KickSearchConfig, state: SearchState) -> bool:
+    return state.stage == "full" and config.opening_generations > 0 and state.opening < config.openings
+
+
+def total_generations(config: KickSearchConfig) -> int:
+    return config.openings * config.opening_generations + config.generations_full + config.generations_power
 
 
 class KickSearch:
@@ -194,6 +232,7 @@ class KickSearch:
             "elite_fall_rate": round(float(np.mean([p.fell for p in elite_plays])), 4),
             "elite_goal_rate": round(float(np.mean([p.outcome == "goal" for p in elite_plays])), 4),
             "sigma_mean": round(float(np.mean(state.sigma)), 5),
+            "opening": state.line if state.stage == "full" else "",
         }
 
     def validate(self, state: SearchState, x: np.ndarray) -> dict[str, float]:
@@ -216,6 +255,36 @@ class KickSearch:
             for j in range(c.validation_episodes)
         ]
         return -float(np.mean(errors)), errors
+
+    def finish_opening(self, state: SearchState) -> dict[str, Any]:
+        """Validate the opening like a stage; after the last one the best goes on where it stopped."""
+        c = self.config
+        checked = {name: self.validate(state, np.array(x)) for name, x in (("mean", state.mean), ("best", state.best))}
+        kept = ("mean", "sigma", "best", "best_return", "rng")
+        state.openings.append(
+            {
+                **{key: getattr(state, key) for key in kept},
+                "validated_return": max(f["mean_return"] for f in checked.values()),
+            }
+        )
+        record: dict[str, Any] = {
+            "stage": "opening",
+            "opening": state.opening,
+            **{f"{k}_{n}": v for n, f in checked.items() for k, v in f.items()},
+        }
+        state.opening += 1
+        if state.opening < c.openings:
+            start = _start_state(c)
+            state.mean, state.sigma, state.best, state.best_return = start.mean, start.sigma, start.best, -math.inf
+            state.rng = dict(np.random.default_rng(_opening_stream(c, state.opening)).bit_generator.state)
+            state.generation, state.line = 0, state.opening
+        else:
+            winner = max(range(len(state.openings)), key=lambda k: state.openings[k]["validated_return"])
+            for key in kept:
+                setattr(state, key, state.openings[winner][key])
+            state.generation, state.line = c.opening_generations, winner
+            record["goes_on"] = winner
+        return record
 
     def finish_stage(self, state: SearchState) -> dict[str, Any]:
         """Validate the mean and the best candidate; keep the better one as the stage's result."""
@@ -248,22 +317,18 @@ def _load(out: Path, config: KickSearchConfig) -> tuple[SearchState, list[dict[s
     if KickSearchConfig.model_validate(saved["config"]) != config:  # a setting added since keeps its default
         raise ValueError(f"{path}: the run was started with another config; use a new --out or the same config")
     state = SearchState(**saved["state"])
-    _trim_curve(out, state, config)
+    _trim_curve(out, state)
     return state, saved["validations"]
 
 
-def _trim_curve(out: Path, state: SearchState, config: KickSearchConfig) -> None:
+def _trim_curve(out: Path, state: SearchState) -> None:
     """Drop curve rows of generations the saved state has not finished (a crash after the row was written)."""
     path = out / "curve.csv"
-    if not path.exists():
+    if not path.exists() or state.curve_rows is None:
         return
-    finished = {
-        "full": state.generation if state.stage == "full" else config.generations_full,
-        "power": {"full": 0, "power": state.generation}.get(state.stage, config.generations_power),
-    }
     with path.open(newline="") as handle:
         rows = list(csv.DictReader(handle))
-    kept = [row for row in rows if int(row["generation"]) <= finished[row["stage"]]]
+    kept = rows[: state.curve_rows]
     if len(kept) != len(rows):
         with path.open("w", newline="") as handle:
             writer = csv.DictWriter(handle, fieldnames=CURVE_FIELDS)
@@ -279,8 +344,9 @@ def _save(out: Path, config: KickSearchConfig, state: SearchState, validations: 
 def _append_curve(out: Path, row: dict[str, Any]) -> None:
     path = out / "curve.csv"
     new = not path.exists()
+    fields = CURVE_FIELDS if new else path.read_text().split("\n", 1)[0].split(",")  # a run before openings
     with path.open("a", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=CURVE_FIELDS)
+        writer = csv.DictWriter(handle, fieldnames=fields, extrasaction="ignore")
         if new:
             writer.writeheader()
         writer.writerow(row)
@@ -304,21 +370,23 @@ def search_kick(config: KickSearchConfig, out: str | Path, progress: bool = True
     out.mkdir(parents=True, exist_ok=True)
     state, validations = _load(out, config)
     search = KickSearch(config, out)
-    total = config.generations_full + config.generations_power
-    done = state.generation + (config.generations_full if state.stage != "full" else 0)
+    total = total_generations(config)
+    done = total if state.curve_rows is None else state.curve_rows
     bar = tqdm(total=total, initial=min(done, total), desc="kick_ps", unit="gen", disable=not progress)
     interrupted = False
     try:
         while state.stage != "done":
-            limit = config.generations_full if state.stage == "full" else config.generations_power
-            if state.generation >= limit:
-                validations.append(search.finish_stage(state))
+            if state.generation >= stage_generations(config, state):
+                finish = search.finish_opening if in_opening(config, state) else search.finish_stage
+                validations.append(finish(state))
                 _save(out, config, state, validations)
                 continue
             started = time.perf_counter()
             row = search.generation(state)
             state.wall_s += time.perf_counter() - started
             _append_curve(out, {**row, "wall_s": round(state.wall_s, 1)})
+            if state.curve_rows is not None:
+                state.curve_rows += 1
             _save(out, config, state, validations)  # a crash before this: the rerun trims the curve
             bar.update(1)
             bar.set_postfix(stage=row["stage"], elite=row["elite_return"], speed=row["elite_top_speed_mps"])
