@@ -8,7 +8,8 @@ batch_duels: 20          # the learner is frozen within a batch; a checkpoint af
 latest_share: 0.5        # share of a phase's duels against the newest opponent checkpoint
 eval_duels: 20           # greedy duels of a new member against each member of the other role
 eval_seed: 100000
-final_eval_duels: 200    # at the end: final learners and baselines, every pairing
+final_eval_duels: 200    # at the end: each role's best, its start and the baselines, every pairing
+validation_duels: 40     # each checkpoint against the other role's baselines and start; the best is kept
 elo_k: 16
 initial_rating: 1000
 baseline_strikers: [striker_scripted]
@@ -24,7 +25,7 @@ keeper:
   learner: keeper_q      # or keeper_dqn (torch)
   init: shipped          # start from policies/keeper_q.npz (trained on launched shots); null: untrained
   q:
-    alpha: 0.5
+    alpha: 0.1           # fine-tuning: a fifth of the step the shipped table was trained with
     gamma: 0.5
     selection: softmax
     tau: 0.5

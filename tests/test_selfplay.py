@@ -1,6 +1,7 @@
 """Self-play: the league and its Elo ratings, a small run end to end, the same league on any backend,
 a killed or interrupted run resuming to the league it would have had, and a killed worker costing nothing."""
 
+import csv
 import json
 import signal
 import subprocess
@@ -8,13 +9,14 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from robosoccer.train.league import League, Member, expected_score
 
 REPO = Path(__file__).resolve().parents[1]
 SMALL = REPO / "configs" / "selfplay_small.yaml"
-LOGS = ("episodes.csv", "evaluations.csv", "ratings.csv")
+LOGS = ("episodes.csv", "evaluations.csv", "ratings.csv", "validations.csv")
 
 
 def test_elo_moves_ratings_by_surprise_and_keeps_their_sum():
@@ -115,6 +117,29 @@ def test_a_small_run_grows_the_league_moves_ratings_and_logs_everything(two_work
     assert len(evaluations) == 1 + 2 * (2 + 3 + 3)  # eval_duels x the other role's members, per phase
     for name in ("league.png", "ratings.png"):
         assert (out / name).stat().st_size > 10_000
+    with (out / "validations.csv").open() as handle:
+        validations = list(csv.DictReader(handle))
+    validated = ["striker-0", "keeper-0", "keeper-1", "striker-1", "keeper-2"]  # the starts, then each phase's
+    assert [row["member"] for row in validations][::4] == validated  # 2 duels x (a baseline and the start)
+    for row in validations:
+        other = "keeper" if row["role"] == "striker" else "striker"
+        assert row["opponent"] in (f"{other}-0", f"{other}_{'rules' if other == 'keeper' else 'scripted'}")
+        assert int(row["won"]) == ((row["outcome"] == "goal") == (row["role"] == "striker"))
+    scores = {m: np.mean([int(r["won"]) for r in validations if r["member"] == m]) for m in validated}
+    assert state["validation"] == pytest.approx(scores)
+    best = {"striker": "striker-0", "keeper": "keeper-0"}  # the rule, replayed: a checkpoint below the best falls back
+    for member in validated[2:]:
+        role = members[member]["role"]
+        fell_back = scores[member] < scores[best[role]]
+        assert any(f["checkpoint"] == member for f in state["fallbacks"]) == fell_back
+        if not fell_back:
+            best[role] = member
+    assert state["best"] == best
+    final = json.loads((out / "final_evaluation.json").read_text())
+    assert final["finals"] == best
+    in_final = {p["striker"] for p in final["pairings"]} | {p["keeper"] for p in final["pairings"]}
+    assert {"striker-0", "keeper-0", "striker_scripted", "keeper_rules", *best.values()} == in_final
+    assert all("goal_rate" in p for p in final["pairings"])
     league_md = (out / "league.md").read_text()
     assert "| 1 |" in league_md and "Final evaluation" in league_md and "keeper_rules" in league_md
     board = EventAccumulator(str(out / "tensorboard"))
@@ -122,6 +147,48 @@ def test_a_small_run_grows_the_league_moves_ratings_and_logs_everything(two_work
     tags = board.Tags()["scalars"]
     assert "elo/keeper-2" in tags and "train/striker_win_rate" in tags
     assert len(board.Scalars("elo/keeper_rules")) == 3  # one point per phase
+
+
+def test_a_checkpoint_below_its_roles_best_sends_the_learner_back_to_the_best(tmp_path):
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.backends import LocalBackend
+    from robosoccer.train.selfplay import SelfPlayRun
+
+    config = load_yaml(SMALL, SelfPlayConfig)
+    run = SelfPlayRun(config, tmp_path, LocalBackend(1))
+    run.start_or_resume()
+    state = (0, 0, 0, 0)
+    run.learners["keeper"].agent.table.values(state)[0] = 123.0  # a phase's learning, in one value
+    worse = run._add_member("keeper", phase=0)
+    run.state.best = {"striker": "striker-0", "keeper": "keeper-0"}
+    run.state.validation = {"keeper-0": 0.6, worse.id: 0.4}
+    fallback = run.keep_best(worse)
+    assert fallback == {
+        "phase": 0,
+        "role": "keeper",
+        "checkpoint": "keeper-1",
+        "score": 0.4,
+        "back_to": "keeper-0",
+        "best_score": 0.6,
+    }
+    assert run.learners["keeper"].agent.table.values(state)[0] != 123.0  # keeper-0's table again
+    assert run.current("keeper").id == "keeper-0" and run.state.best["keeper"] == "keeper-0"
+    run.learners["keeper"].agent.table.values(state)[0] = 123.0
+    better = run._add_member("keeper", phase=2)
+    run.state.validation[better.id] = 0.6  # as good as the best: kept, and the learner goes on
+    assert run.keep_best(better) is None
+    assert run.current("keeper").id == "keeper-2" and run.learners["keeper"].agent.table.values(state)[0] == 123.0
+
+
+def test_a_shipped_keeper_is_fine_tuned_with_the_runs_step_size_in_its_own_state_space():
+    from robosoccer.config import QLearnerConfig, SelfPlayConfig
+    from robosoccer.train.selfplay import _new_learner
+
+    config = SelfPlayConfig(keeper={"learner": "keeper_q", "init": "shipped", "q": QLearnerConfig(alpha=0.1, tau=0.3)})
+    keeper = _new_learner(config, "keeper").agent
+    shipped = _new_learner(SelfPlayConfig(keeper={"learner": "keeper_q", "init": "shipped"}), "keeper").agent
+    assert keeper.table.alpha == 0.1 and keeper.settings.alpha == 0.1 and keeper.settings.tau == 0.3
+    assert keeper.settings.state == shipped.settings.state and keeper.table.states() == shipped.table.states()
 
 
 @pytest.mark.slow

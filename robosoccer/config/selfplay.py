@@ -70,7 +70,9 @@ class SelfPlayConfig(SkillDuelModel):
     duel). Its opponents come from the league: the other role's checkpoints and ``baselines``, the newest
     checkpoint in ``latest_share`` of the duels. After the phase the learner joins the league and plays
     ``eval_duels`` greedy duels against every member of the other role, the same seeds for each
-    (common random numbers); the Elo ratings are updated from them in a fixed order.
+    (common random numbers); the Elo ratings are updated from them in a fixed order. With
+    ``validation_duels`` the run keeps each role's best checkpoint on held-out validation duels and
+    trains on from it (docs/selfplay.md).
     """
 
     seed: int = Field(0, ge=0, description="every duel's seed and every opponent draw derive from it")
@@ -85,6 +87,16 @@ class SelfPlayConfig(SkillDuelModel):
         0,
         ge=0,
         description="at the end, the final learners and the baselines in every pairing for this many duels (0: none)",
+    )
+    validation_duels: int = Field(
+        0,
+        ge=0,
+        description="after each phase the new checkpoint plays this many duels against each fixed "
+        "baseline of the other role and the other role's start; a checkpoint that wins fewer than its "
+        "role's best earlier one is not trained on: the learner falls back to the best (0: no validation)",
+    )
+    validation_seed: int = Field(
+        200_000, ge=0, description="validation duel i has seed validation_seed + i, in every pairing"
     )
     elo_k: float = Field(16.0, gt=0)
     initial_rating: float = 1000.0

@@ -8,9 +8,16 @@ The run directory (``--out``) holds, as it goes:
   so a crash between writes never mixes two checkpoints).
 - ``league/``: every member's checkpoint (``striker-3.npz`` and its JSON card, ...).
 - ``episodes.csv`` (every training duel), ``evaluations.csv`` (every evaluation duel),
-  ``ratings.csv`` (every member's rating after each phase), ``tensorboard/`` (the same as scalars).
+  ``ratings.csv`` (every member's rating after each phase), ``validations.csv`` (every validation
+  duel, with ``validation_duels``), ``tensorboard/`` (the same as scalars).
 - At the end: ``league.md`` (the table), ``league.png``, ``ratings.png`` and with ``final_eval_duels``
   ``final_evaluation.md``.
+
+Keeping the best (``validation_duels`` > 0): every checkpoint of a role, the start included, plays
+the same held-out validation duels against the other role's baselines and its start; its win rate
+there is its validation score. A phase whose checkpoint scores below its role's best earlier one still
+joins the league, but the learner falls back to the best and trains on from it, and the other role
+meets the best as its newest opponent. The final evaluation plays the best of each role and the starts.
 
 Resuming (after Ctrl-C, which lets the batch in play finish and checkpoints, or a kill) starts at
 the batch after the last checkpoint; rows written after it are dropped and played again. Every
@@ -37,7 +44,7 @@ from robosoccer.agents.keeper_dqn import DQNKeeper
 from robosoccer.agents.keeper_q import QKeeper
 from robosoccer.agents.registry import POLICIES
 from robosoccer.agents.striker_q import QStriker
-from robosoccer.config import SelfPlayConfig
+from robosoccer.config import QLearnerConfig, SelfPlayConfig
 from robosoccer.files import POLICY_DIR, write_atomically
 from robosoccer.train.backends import LocalBackend, RayBackend
 from robosoccer.train.duel_jobs import SUFFIX, DuelJob, close_envs, learner_spec, run_duel_job
@@ -83,7 +90,18 @@ def _new_learner(config: SelfPlayConfig, role: str) -> BatchLearner:
         agent, init = DQNKeeper(config.keeper.dqn, learning=True, seed=config.seed), config.keeper.init
     if init is None:
         return batch_learner(kind, agent)
-    return BATCH_LEARNERS[kind].load(POLICY_DIR / f"{kind}{SUFFIX[kind]}" if init == "shipped" else Path(init))
+    learner = BATCH_LEARNERS[kind].load(POLICY_DIR / f"{kind}{SUFFIX[kind]}" if init == "shipped" else Path(init))
+    if isinstance(learner.agent, QKeeper):
+        fine_tune(learner.agent, config.keeper.q)
+    return learner
+
+
+def fine_tune(keeper: QKeeper, settings: QLearnerConfig) -> None:
+    """The run's learning settings (step size, selection) on a loaded table; its state space stays."""
+    kept = {"state": keeper.settings.state, "hold_until_state_changes": keeper.settings.hold_until_state_changes}
+    keeper.settings = settings.model_copy(update=kept)
+    table = keeper.table
+    table.alpha, table.gamma, table.alpha_schedule = settings.alpha, settings.gamma, settings.alpha_schedule
 
 
 def _check_baselines(config: SelfPlayConfig) -> None:
@@ -161,6 +179,15 @@ class SelfPlayRun:
         self.learners[role].save(self.dir / file, selfplay_member=member_id, phase=phase)
         return self.league.add(Member(member_id, role, "checkpoint", self._starting_rating(role), phase, str(file)))
 
+    def current(self, role: str) -> Member:
+        """The checkpoint the role's learner holds: its best on validation, or else its newest."""
+        best = self.state.best.get(role)
+        if best is not None:
+            return self.league.get(best)
+        newest = self.league.newest_checkpoint(role)
+        assert newest is not None
+        return newest
+
     def _starting_rating(self, role: str) -> float:
         """A new checkpoint starts at its predecessor's rating (the first one at the initial rating)."""
         newest = self.league.newest_checkpoint(role)
@@ -183,7 +210,7 @@ class SelfPlayRun:
         c = self.config
         role = role_of_phase(c, phase)
         pool = self.league.of_role(OTHER[role])
-        newest = self.league.newest_checkpoint(OTHER[role])
+        newest = self.current(OTHER[role])
         rng = np.random.default_rng([c.seed, phase, batch, 1])
         chosen = []
         for _ in range(c.batch_duels):
@@ -259,6 +286,57 @@ class SelfPlayRun:
             )
         return rows
 
+    def validate(self, member: Member) -> list[dict[str, Any]]:
+        """``member`` against the other role's baselines and start on the validation seeds; its score
+        (the share of those duels its side won) goes into the state."""
+        c = self.config
+        other = OTHER[member.role]
+        opponents = [m for m in self.league.of_role(other) if m.kind == "baseline"] + [self.league.get(f"{other}-0")]
+        spec = self.member_spec(member)
+        jobs, names = [], []
+        for opponent in opponents:
+            pair = (spec, self.member_spec(opponent))
+            for i in range(c.validation_duels):
+                jobs.append(self._job(c.validation_seed + i, *(pair if member.role == "striker" else pair[::-1])))
+                names.append(opponent.id)
+        results = self.backend.map(run_duel_job, jobs)
+        rows = []
+        for opponent_id, result in zip(names, results, strict=True):
+            won = result["goal"] if member.role == "striker" else not result["goal"]
+            rows.append(
+                {
+                    "phase": member.phase,
+                    "member": member.id,
+                    "role": member.role,
+                    "opponent": opponent_id,
+                    "seed": result["seed"],
+                    "outcome": result["outcome"],
+                    "won": int(won),
+                }
+            )
+        self.state.validation[member.id] = sum(r["won"] for r in rows) / len(rows)
+        return rows
+
+    def keep_best(self, member: Member) -> dict[str, Any] | None:
+        """After ``member``'s validation: it becomes its role's best, or the learner falls back."""
+        s = self.state
+        best = self.league.get(s.best[member.role])
+        if s.validation[member.id] >= s.validation[best.id]:
+            s.best[member.role] = member.id
+            return None
+        assert best.file is not None
+        self.learners[member.role] = BATCH_LEARNERS[learner_kind(self.config, member.role)].load(self.dir / best.file)
+        fallback = {
+            "phase": member.phase,
+            "role": member.role,
+            "checkpoint": member.id,
+            "score": s.validation[member.id],
+            "back_to": best.id,
+            "best_score": s.validation[best.id],
+        }
+        s.fallbacks.append(fallback)
+        return fallback
+
 
 @one_run_at_a_time
 def run_selfplay(
@@ -274,6 +352,13 @@ def run_selfplay(
     s = run.state
     batches = config.duels_per_phase // config.batch_duels
     logs = Logs(run_dir, s.rows, s.duels_done)
+    if config.validation_duels and not s.best:  # the starts' validation, once
+        for role in ROLES:
+            start = run.league.get(f"{role}-0")
+            _log_validation(run, start, logs)
+            s.best[role] = start.id
+        logs.flush()
+        run.checkpoint()
     total = config.phases * config.duels_per_phase
     bar = tqdm(
         total=total,
@@ -329,6 +414,14 @@ def _learner_won(row: dict[str, Any]) -> bool:
     return goal if row["learning"] == "striker" else not goal
 
 
+def _log_validation(run: SelfPlayRun, member: Member, logs: Logs) -> None:
+    rows = run.validate(member)
+    for row in rows:
+        logs.writers["validations"].writerow(row)
+    run.state.rows["validations"] += len(rows)
+    logs.board.add_scalar(f"validation/{member.role}", run.state.validation[member.id], run.state.duels_done)
+
+
 def _finish_phase(run: SelfPlayRun, role: str, logs: Logs) -> None:
     """The learner joins the league, plays its evaluation duels; the ratings move."""
     s = run.state
@@ -337,6 +430,11 @@ def _finish_phase(run: SelfPlayRun, role: str, logs: Logs) -> None:
     for row in rows:
         logs.writers["evaluations"].writerow(row)
     s.rows["evaluations"] += len(rows)
+    if run.config.validation_duels:
+        _log_validation(run, member, logs)
+        fallback = run.keep_best(member)
+        if fallback is not None:
+            logs.board.add_scalar(f"validation/{role}_fell_back", 1, s.duels_done)
     for m in run.league.members:
         logs.writers["ratings"].writerow(
             {"phase": s.phase, "member": m.id, "role": m.role, "rating": round(m.rating, 3), "games": m.games}

@@ -17,6 +17,13 @@ from robosoccer.train.runs import RunDirError, read_rows
 EPISODE_FIELDS = ("phase", "batch", "duel", "learning", "striker", "keeper", "seed", "outcome", "learner_reward")
 EVALUATION_FIELDS = ("phase", "striker", "keeper", "seed", "outcome")
 RATING_FIELDS = ("phase", "member", "role", "rating", "games")
+VALIDATION_FIELDS = ("phase", "member", "role", "opponent", "seed", "outcome", "won")
+LOG_FIELDS = {
+    "episodes": EPISODE_FIELDS,
+    "evaluations": EVALUATION_FIELDS,
+    "ratings": RATING_FIELDS,
+    "validations": VALIDATION_FIELDS,
+}
 
 
 @dataclass
@@ -30,23 +37,22 @@ class RunState:
     league: dict[str, Any] = field(default_factory=dict)
     learner_files: dict[str, str] = field(default_factory=dict)  # role -> file in learners/
     dqn_episodes: int = 0
-    rows: dict[str, int] = field(default_factory=lambda: {"episodes": 0, "evaluations": 0, "ratings": 0})
+    rows: dict[str, int] = field(default_factory=lambda: dict.fromkeys(LOG_FIELDS, 0))
+    validation: dict[str, float] = field(default_factory=dict)  # member -> its validation win rate
+    best: dict[str, str] = field(default_factory=dict)  # role -> its best member on validation
+    fallbacks: list[dict[str, Any]] = field(default_factory=list)  # each phase whose checkpoint was not kept
 
 
 class Logs:
-    """The three CSVs (cut back to the checkpoint's row counts on resume) and TensorBoard."""
+    """The CSVs (cut back to the checkpoint's row counts on resume) and TensorBoard."""
 
     def __init__(self, run_dir: Path, rows: dict[str, int], step: int) -> None:
         from torch.utils.tensorboard import SummaryWriter
 
         self.handles, self.writers = {}, {}
-        for name, fields in (
-            ("episodes", EPISODE_FIELDS),
-            ("evaluations", EVALUATION_FIELDS),
-            ("ratings", RATING_FIELDS),
-        ):
+        for name, fields in LOG_FIELDS.items():
             path = run_dir / f"{name}.csv"
-            kept = read_rows(path, rows[name])
+            kept = read_rows(path, rows.setdefault(name, 0))
             handle = path.open("w", newline="")
             writer = csv.DictWriter(handle, fieldnames=fields)
             writer.writeheader()
@@ -75,10 +81,11 @@ def claim_run_dir(config: SelfPlayConfig, out: str | Path) -> Path:
     mine = config.model_dump(mode="json")
     if path.exists():
         try:
-            theirs = yaml.safe_load(path.read_text())
-        except yaml.YAMLError:
+            saved = yaml.safe_load(path.read_text())
+            theirs = SelfPlayConfig.model_validate(saved).model_dump(mode="json")  # added settings: defaults
+        except (yaml.YAMLError, ValueError):
             theirs = None
-        if not isinstance(theirs, dict) or {**theirs, "phases": 0} != {**mine, "phases": 0}:
+        if theirs is None or {**theirs, "phases": 0} != {**mine, "phases": 0}:
             raise RunDirError(
                 f"{out} holds a self-play run with another config: pick a new --out directory or delete it"
             )

@@ -2,10 +2,11 @@
 
 ``league.md``: the members by rating, with their games and wins. ``league.png``: the ratings as bars
 (strikers blue, keepers magenta, baselines hatched). ``ratings.png``: every member's rating after
-each phase. With ``final_eval_duels``: the newest striker and keeper checkpoints and the baselines in
-every striker x keeper pairing on held-out seeds (``final_evaluation.md`` and ``.json``): goal rates
-with 95% Wilson intervals. Rerunning a finished run's command writes these again (the final
-evaluation is kept once played).
+each phase. With ``final_eval_duels``: each role's final checkpoint (its best on validation, or else
+its newest), its start (``striker-0``, ``keeper-0``) and the baselines in every striker x keeper
+pairing on held-out seeds (``final_evaluation.md`` and ``.json``): goal rates with 95% Wilson
+intervals, and each role's final checkpoint against its start on the same seeds (McNemar).
+Rerunning a finished run's command writes these again (the final evaluation is kept once played).
 """
 
 from __future__ import annotations
@@ -18,10 +19,15 @@ from typing import Any
 from robosoccer.files import write_atomically
 from robosoccer.train.duel_jobs import run_duel_job
 from robosoccer.train.plots import pyplot, save_figure
-from robosoccer.train.stats import wilson_interval
+from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 ROLE_COLOURS = {"striker": "#1f5fbf", "keeper": "#c0309a"}  # the robots' team colours
 FINAL_SEED_OFFSET = 1_000_000  # the final evaluation's seeds lie apart from the phases' evaluation seeds
+OTHER = {"striker": "keeper", "keeper": "striker"}
+
+
+def _pairing(role: str, me: str, opponent: str) -> tuple[str, str]:
+    return (me, opponent) if role == "striker" else (opponent, me)
 
 
 def league_markdown(run) -> str:
@@ -81,17 +87,24 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
     if path.exists():
         return json.loads(path.read_text())
     c = run.config
-    strikers = [run.league.newest_checkpoint("striker")] + [run.league.get(n) for n in c.baseline_strikers]
-    keepers = [run.league.newest_checkpoint("keeper")] + [run.league.get(n) for n in c.baseline_keepers]
+    finals = {role: run.current(role) for role in ("striker", "keeper")}
+    starts = {role: run.league.get(f"{role}-0") for role in ("striker", "keeper")}
+
+    def side(role: str, baselines: tuple[str, ...]) -> list:
+        learned = [finals[role]] + ([starts[role]] if starts[role].id != finals[role].id else [])
+        return learned + [run.league.get(n) for n in baselines]
+
+    strikers, keepers = side("striker", c.baseline_strikers), side("keeper", c.baseline_keepers)
     seeds = [c.eval_seed + FINAL_SEED_OFFSET + i for i in range(c.final_eval_duels)]
     pairs = [(s, k) for s in strikers for k in keepers]
     jobs = [run._job(seed, run.member_spec(s), run.member_spec(k)) for s, k in pairs for seed in seeds]
     if progress:
         print(f"final evaluation: {len(pairs)} pairings x {len(seeds)} duels on {run.backend.name}")
     results = run.backend.map(run_duel_job, jobs)
-    table = []
+    table, goals_of = [], {}
     for i, (striker, keeper) in enumerate(pairs):
         chunk = results[i * len(seeds) : (i + 1) * len(seeds)]
+        goals_of[striker.id, keeper.id] = [bool(r["goal"]) for r in chunk]
         goals = sum(r["goal"] for r in chunk)
         low, high = wilson_interval(goals, len(chunk))
         outcomes: dict[str, int] = {}
@@ -108,7 +121,37 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
                 "outcomes": outcomes,
             }
         )
-    result = {"seeds": [seeds[0], seeds[-1]], "pairings": table}
+    comparisons = []
+    for role, opponents in (("striker", keepers), ("keeper", strikers)):
+        final, start = finals[role].id, starts[role].id
+        for opponent in opponents:
+            if opponent.id in (finals[OTHER[role]].id,) and opponent.id != starts[OTHER[role]].id:
+                continue  # against the fixed baselines and the other role's start
+            won = {
+                me: [g if role == "striker" else not g for g in goals_of[_pairing(role, me, opponent.id)]]
+                for me in (final, start)
+            }
+            only_final = sum(a and not b for a, b in zip(won[final], won[start], strict=True))
+            only_start = sum(b and not a for a, b in zip(won[final], won[start], strict=True))
+            comparisons.append(
+                {
+                    "role": role,
+                    "final": final,
+                    "start": start,
+                    "opponent": opponent.id,
+                    "final_won": sum(won[final]),
+                    "start_won": sum(won[start]),
+                    "only_final": only_final,
+                    "only_start": only_start,
+                    "mcnemar_p": mcnemar_exact_p(only_final, only_start),
+                }
+            )
+    result = {
+        "seeds": [seeds[0], seeds[-1]],
+        "finals": {role: m.id for role, m in finals.items()},
+        "pairings": table,
+        "final_against_start": comparisons,
+    }
     write_atomically(path, (json.dumps(result, indent=2) + "\n").encode())
     return result
 
@@ -122,6 +165,38 @@ def final_markdown(result: dict[str, Any]) -> str:
             f"| {p['striker']} | {p['keeper']} | {p['duels']} | {p['goals']} | "
             f"{100 * p['goal_rate']:.1f}% [{100 * low:.1f}, {100 * high:.1f}] | {outcomes} |"
         )
+    comparisons = result.get("final_against_start", [])
+    if comparisons:
+        lines += [
+            "",
+            "Each role's final checkpoint against its start, on the same seeds (duels won by that role's side):",
+            "",
+            "| role | final | start | opponent | final won | start won | only final / only start | McNemar p |",
+            "|---|---|---|---|---:|---:|---|---:|",
+        ]
+        for c in comparisons:
+            lines.append(
+                f"| {c['role']} | {c['final']} | {c['start']} | {c['opponent']} | {c['final_won']} | "
+                f"{c['start_won']} | {c['only_final']} / {c['only_start']} | {c['mcnemar_p']:.3g} |"
+            )
+    return "\n".join(lines)
+
+
+def validation_markdown(run) -> str:
+    """Every checkpoint's validation score, and what the run kept."""
+    c = run.config
+    fell_back = {f["checkpoint"]: f["back_to"] for f in run.state.fallbacks}
+    lines = [
+        f"{c.validation_duels} duels on seeds {c.validation_seed}-{c.validation_seed + c.validation_duels - 1} "
+        "against each baseline of the other role and its start; score: the share its side won.",
+        "",
+        "| member | role | phase | score | kept |",
+        "|---|---|---:|---:|---|",
+    ]
+    for member_id, score in run.state.validation.items():
+        member = run.league.get(member_id)
+        kept = f"no: back to {fell_back[member_id]}" if member_id in fell_back else "yes"
+        lines.append(f"| {member_id} | {member.role} | {member.phase} | {100 * score:.1f}% | {kept} |")
     return "\n".join(lines)
 
 
@@ -131,6 +206,8 @@ def write_report(run, progress: bool = True) -> list[Path]:
         f"# Self-play league\n\nRun directory `{run.dir}`, {run.state.phase} phases, "
         f"{run.state.duels_done} training duels.\n\n{league_markdown(run)}\n"
     )
+    if run.state.validation:
+        text += f"\n## Validation (keep the best)\n\n{validation_markdown(run)}\n"
     figures = [league_figure(run, run.dir / "league.png"), ratings_figure(run, run.dir / "ratings.png")]
     if run.config.final_eval_duels:
         result = final_evaluation(run, progress)
