@@ -99,3 +99,69 @@ def test_thousands_of_resets_reload_nothing_and_do_not_grow_memory(make_env):
         env.reset(seed=seed)
     assert env.scene.client.getNumBodies() == bodies
     assert _rss_mb() - before < 2.0
+
+
+def _kick_episode(env, kick, seed: int) -> tuple[float, float, str]:
+    from robosoccer.train.kick_search import play
+
+    result = play(env, kick, 1.0, seed)
+    return result.reward, result.top_speed_mps, result.outcome
+
+
+def test_a_kick_v0_episode_does_not_depend_on_the_episodes_before_it():
+    """The shipped kick scores and rolls out (the robot sleeps while the ball rolls): the next episode
+    of the same seed is the same, bit for bit, whatever came before it in that env."""
+    from robosoccer.config import KickSearchConfig
+    from robosoccer.envs.kick import KickEnv
+    from robosoccer.learning.kick_keyframes import load_keyframe_kick
+
+    kick = load_keyframe_kick(ROOT / "policies" / "kick_ps.npz").kick
+    config = KickSearchConfig().env  # the search's: noisy starts, the centre spot
+    results = []
+    for before in ([], [7], [7, 8]):
+        env = KickEnv(config)
+        try:
+            for seed in before:
+                _kick_episode(env, kick, seed)
+            results.append(_kick_episode(env, kick, 1234))
+        finally:
+            env.close()
+    assert results[0][2] == "goal"
+    assert results[1] == results[0] and results[2] == results[0]
+
+
+def test_a_keeper_drill_does_not_depend_on_the_drills_before_it():
+    """A drill's striker sleeps aside; the next drill of the same seed and shot is the same, bit for bit."""
+    import hashlib
+
+    from robosoccer.agents.registry import make_policy
+    from robosoccer.config import KEEPER_DRILL
+    from robosoccer.envs.penalty import PenaltyEnv
+    from robosoccer.rules.shots import shot_list
+    from robosoccer.spec import KEEPER, STRIKER
+
+    idle = np.array([0.0, 0.0, 1.0], np.float32)  # the striker's set-up in a drill: it stands aside
+    shots = shot_list(2013, 6)
+
+    def drill(env, keeper, seed, shot):
+        observations, infos = env.reset(seed=seed, options={"shot": shot})
+        keeper.reset(np.random.default_rng([seed, 1]))
+        digest = hashlib.sha256()
+        while env.agents:
+            observations, _, _, _, infos = env.step(
+                {STRIKER: idle, KEEPER: keeper.act(observations[KEEPER], infos[KEEPER])}
+            )
+            digest.update(env.state().tobytes())
+        return digest.hexdigest(), infos[KEEPER]["outcome"]
+
+    results = []
+    for before in range(3):
+        env = PenaltyEnv(dict(KEEPER_DRILL), max_cycles=240)
+        try:
+            keeper = make_policy("keeper_rules", env, KEEPER)
+            for k in range(before):
+                drill(env, keeper, 100 + k, shots[3 + k])
+            results.append(drill(env, keeper, 7, shots[0]))
+        finally:
+            env.close()
+    assert results[1] == results[0] and results[2] == results[0]

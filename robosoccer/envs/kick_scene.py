@@ -89,7 +89,7 @@ class KickScene(OwnsPhysicsWorld):
         noise = self.config.pose_noise_rad
         if noise == 0.0 and self._balanced is not None:
             state, targets, com_velocity = self._balanced
-            self.client.restoreState(stateId=state)
+            self.world.restore(state, [self.robot])
             self.robot.set_asleep(False)
             self.targets = targets.copy()
             self.robot.set_targets(self.targets)
@@ -118,7 +118,7 @@ class KickScene(OwnsPhysicsWorld):
         """The world as loaded, the ball on its spot (moved by ``ball_noise_m`` if ``ball_noise``) and the
         robot at its place in the ready pose (with ``pose_noise_rad`` per joint); returns that pose."""
         noise = self.config.pose_noise_rad
-        self.client.restoreState(stateId=self._loaded)
+        self.world.restore(self._loaded, [self.robot])
         self.robot.set_asleep(False)
         pose = STAND_POSE_ARRAY + (rng.uniform(-noise, noise, STAND_POSE_ARRAY.shape) if noise else 0.0)
         self.robot.reset((*self.robot_xy, 0.0), self.robot_yaw, pose)

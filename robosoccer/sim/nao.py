@@ -96,6 +96,7 @@ class Nao(NaoSensors):
     ) -> None:
         self.client = client
         self.ground_id = int(ground_id)
+        self.asleep = False  # put to sleep by set_asleep (World.restore wakes it first)
         self.body_id: int = client.loadURDF(
             str(URDF_PATH),
             basePosition=[float(position[0]), float(position[1]), 1.0],
@@ -296,6 +297,7 @@ class Nao(NaoSensors):
         """Let the robot at rest sleep (Bullet's deactivation: not simulated until something touches it),
         or keep it always awake. A robot standing idle costs as much as a moving one otherwise: the
         solver still works on its 25 motors and its foot contacts."""
+        self.asleep = asleep
         enable = p.ACTIVATION_STATE_ENABLE_SLEEPING if asleep else p.ACTIVATION_STATE_DISABLE_SLEEPING
         for link in range(-1, self.client.getNumJoints(self.body_id)):
             self.client.changeDynamics(self.body_id, link, activationState=enable)

@@ -73,7 +73,7 @@ class PenaltyScene(OwnsPhysicsWorld):
 
     def reset(self, ball_xy: tuple[float, float], starts: dict[str, StartPose]) -> None:
         """Restore the loaded snapshot, then put the ball and the robots at their start."""
-        self.client.restoreState(stateId=self._snapshot)
+        self.world.restore(self._snapshot, self.robots.values())
         self.ball.reset((ball_xy[0], ball_xy[1], BALL_RADIUS_M))
         for name, start in starts.items():
             self.robots[name].reset((start.x_m, start.y_m, 0.0), start.yaw_rad, STAND_POSE_ARRAY)

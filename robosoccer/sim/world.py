@@ -103,6 +103,22 @@ class World(OwnsPhysicsWorld):
         """Advance the physics by one 1/240 s step."""
         self.client.stepSimulation()
 
+    def restore(self, state_id: int, robots) -> None:
+        """``restoreState(state_id)``, with every robot awake first.
+
+        Bullet's restoreState does not restore a sleeping body, and a body woken by changeDynamics is
+        only awake after a step (bullet3 issue 3993). Restoring over a robot put to sleep in the last
+        episode started the next one from a state that depended on how the last one ended: in Kick-v0
+        one kick scored 1906.6 in a fresh env and 1881.2 after one other episode. So the robots that
+        sleep are woken and one step is taken (its state is then overwritten), and every episode
+        starts from the snapshot alone."""
+        sleeping = [robot for robot in robots if robot.asleep]
+        if sleeping:
+            for robot in sleeping:
+                robot.set_asleep(False)
+            self.step()
+        self.client.restoreState(stateId=state_id)
+
     def close(self) -> None:
         """Disconnect the client; safe to call twice."""
         if not self._closed:

@@ -17,13 +17,10 @@ and the better one is kept.
 Openings (``openings`` > 1): the full stage starts with that many independent searches of
 ``opening_generations`` each, from the still leg, opening ``k`` with random stream ``[seed, 1, k]``
 (opening 0 with ``[seed, 1]``, the stream of a search without openings) and the same starts for the same
-generation. Each is validated like a stage; the best goes on where it stopped (its mean, spread, best
-candidate and stream). A search whose first opening wins is then the search without openings up to the
-physics' last bits: an episode of Kick-v0 can differ in them after other episodes in the same env (the
-env's own history, as scripts/drill_order_probe.py finds for keeper drills), and a close ranking
-can then fall the other way. Why: one search from the still leg settles in one kind of kick within about
-ten generations and keeps it (docs/kick.md, the five seeds); several openings cost little and keep the
-best kind.
+generation. Each is validated like a stage; the best goes on exactly where it stopped (its mean, spread,
+best candidate and stream), so a search whose first opening wins is the search without openings. Why:
+one search from the still leg settles in one kind of kick within about ten generations and keeps it
+(docs/kick.md, the five seeds); several openings cost little and keep the best kind.
 
 Last, the stance: the heading that cancels the finished kick's mean direction
 error over the validation starts at full power (``stance_yaw_deg`` in the card; the robot kicks from it).
