@@ -6,9 +6,12 @@ list (the same shots and env seeds as the report) with keeper_rules, then plays 
 lets in again with every one-move plan an oracle could choose: stand still until decision k, then one
 skill (a dive, a strafe, a step), k = 0 .. --delays - 1. A shot no plan keeps out is out of reach of
 the keeper's skills from its start; the ceiling is keeper_rules' saves plus the shots some plan keeps
-out. Truth perception (the oracle knows the shot anyway).
+out. Truth perception. At decision 0 (the shot's first instant) no keeper has seen the ball yet (its
+track starts after it), so a move there is a blind guess that only an oracle gets right; the informed
+ceiling counts the plans from decision 1 on, which a keeper reading its perception could choose.
 
-Run: .venv/bin/python scripts/keeper_ceiling.py [--shots 400] [--delays 3] [--json FILE]
+Run: .venv/bin/python scripts/keeper_ceiling.py [--shots 400] [--delays 3] [--out reports/keeper_ceiling]
+(writes results.json and report.md there).
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ from robosoccer.rules.shots import shot_list
 from robosoccer.spec import KEEPER_ACTIONS
 from robosoccer.train.drill import play_shot
 from robosoccer.train.fossel2010 import experiment_seeds
+from robosoccer.train.runs import source_commit
 
 PLAN_SKILLS = ("dive_left", "dive_right", "strafe_left", "strafe_right", "forward", "backward")
 STAND_STILL = KEEPER_ACTIONS.index("stand_still")
@@ -58,7 +62,7 @@ def main() -> None:
     parser.add_argument("--config", default="configs/fossel2010.yaml")
     parser.add_argument("--shots", type=int, default=None, help="the first N evaluation shots (default: all)")
     parser.add_argument("--delays", type=int, default=3, help="decisions an oracle may wait before its move")
-    parser.add_argument("--json", type=Path, default=None)
+    parser.add_argument("--out", type=Path, default=None, help="a directory for results.json and report.md")
     args = parser.parse_args()
     config = load_yaml(Path(args.config), Fossel2010Config)
     seeds = experiment_seeds(config.seed)
@@ -85,13 +89,18 @@ def main() -> None:
     finally:
         env.close()
     reachable = [i for i in missed if plans_saving[i]]
+    informed = [i for i in missed if any(not plan.endswith("@0") for plan in plans_saving[i])]
+    command = "python scripts/keeper_ceiling.py " + " ".join(sys.argv[1:])
     summary = {
+        "made_with": f"{command.strip()} at {source_commit()}",
         "shots": count,
         "on_target": len(on_target),
         "keeper_rules_kept_out": len(on_target) - len(missed),
         "missed_by_keeper_rules": len(missed),
         "missed_but_some_plan_keeps_out": len(reachable),
         "ceiling_kept_out": len(on_target) - len(missed) + len(reachable),
+        "missed_but_some_informed_plan_keeps_out": len(informed),
+        "informed_ceiling_kept_out": len(on_target) - len(missed) + len(informed),
         "delays": args.delays,
         "missed": [
             {
@@ -103,13 +112,34 @@ def main() -> None:
             for i in missed
         ],
     }
-    print(
+    line = (
         f"{summary['on_target']} on-target shots: keeper_rules keeps out {summary['keeper_rules_kept_out']}; "
         f"of the {len(missed)} it lets in, {len(reachable)} can be kept out by a one-move plan "
-        f"(ceiling {summary['ceiling_kept_out']}, {100 * summary['ceiling_kept_out'] / len(on_target):.1f}%)"
+        f"(ceiling {summary['ceiling_kept_out']}, {100 * summary['ceiling_kept_out'] / len(on_target):.1f}%), "
+        f"{len(informed)} by one from decision 1 on, once the ball is seen (informed ceiling "
+        f"{summary['informed_ceiling_kept_out']}, {100 * summary['informed_ceiling_kept_out'] / len(on_target):.1f}%)"
     )
-    if args.json:
-        args.json.write_text(json.dumps(summary, indent=1) + "\n")
+    print(line)
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "results.json").write_text(json.dumps(summary, indent=1) + "\n")
+        (args.out / "report.md").write_text(report(summary, line))
+
+
+def report(summary: dict, line: str) -> str:
+    rows = [
+        f"| {m['shot']} | {m['target_y_m']:+.2f} | {m['speed_mps']:.2f} | {', '.join(m['plans']) or 'none'} |"
+        for m in summary["missed"]
+    ]
+    return (
+        "# What any keeper could keep out of fossel2010's evaluation shots\n\n"
+        f"Made with `{summary['made_with']}`.\n\n{line}.\n\n"
+        "A plan is a skill at decision k (k = 0 the shot's first instant, before any keeper has seen the ball;"
+        " the decisions are 0.25 s apart while standing still). The shots keeper_rules lets in, and the plans"
+        " that keep each out:\n\n| shot | target y (m) | speed (m/s) | plans |\n|---:|---:|---:|---|\n"
+        + "\n".join(rows)
+        + "\n"
+    )
 
 
 if __name__ == "__main__":
