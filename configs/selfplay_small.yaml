@@ -8,4 +8,4 @@ final_eval_duels: 2
 max_cycles: 300
 keeper:
   learner: keeper_q
-validation_duels: 2
+validation_duels: 1

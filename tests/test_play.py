@@ -210,6 +210,7 @@ def test_every_shipped_config_validates_with_its_model():
         "kick_q": models.KickTrainConfig,
         "kick_policy": models.KickTrainConfig,
         "kick_ps": models.KickSearchConfig,
+        "kick_ps_single": models.KickSearchConfig,
         "kick_compare": models.KickCompareConfig,
         "duels": models.DuelsConfig,
         "fossel2010": models.Fossel2010Config,

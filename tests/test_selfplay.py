@@ -120,7 +120,7 @@ def test_a_small_run_grows_the_league_moves_ratings_and_logs_everything(two_work
     with (out / "validations.csv").open() as handle:
         validations = list(csv.DictReader(handle))
     validated = ["striker-0", "keeper-0", "keeper-1", "striker-1", "keeper-2"]  # the starts, then each phase's
-    assert [row["member"] for row in validations][::4] == validated  # 2 duels x (a baseline and the start)
+    assert [row["member"] for row in validations][::2] == validated  # 1 duel x (a baseline and the start)
     for row in validations:
         other = "keeper" if row["role"] == "striker" else "striker"
         assert row["opponent"] in (f"{other}-0", f"{other}_{'rules' if other == 'keeper' else 'scripted'}")
@@ -153,6 +153,7 @@ def test_a_checkpoint_below_its_roles_best_sends_the_learner_back_to_the_best(tm
     from robosoccer.config import SelfPlayConfig, load_yaml
     from robosoccer.train.backends import LocalBackend
     from robosoccer.train.selfplay import SelfPlayRun
+    from robosoccer.train.selfplay_best import keep_best
 
     config = load_yaml(SMALL, SelfPlayConfig)
     run = SelfPlayRun(config, tmp_path, LocalBackend(1))
@@ -162,7 +163,7 @@ def test_a_checkpoint_below_its_roles_best_sends_the_learner_back_to_the_best(tm
     worse = run._add_member("keeper", phase=0)
     run.state.best = {"striker": "striker-0", "keeper": "keeper-0"}
     run.state.validation = {"keeper-0": 0.6, worse.id: 0.4}
-    fallback = run.keep_best(worse)
+    fallback = keep_best(run, worse)
     assert fallback == {
         "phase": 0,
         "role": "keeper",
@@ -176,7 +177,7 @@ def test_a_checkpoint_below_its_roles_best_sends_the_learner_back_to_the_best(tm
     run.learners["keeper"].agent.table.values(state)[0] = 123.0
     better = run._add_member("keeper", phase=2)
     run.state.validation[better.id] = 0.6  # as good as the best: kept, and the learner goes on
-    assert run.keep_best(better) is None
+    assert keep_best(run, better) is None
     assert run.current("keeper").id == "keeper-2" and run.learners["keeper"].agent.table.values(state)[0] == 123.0
 
 

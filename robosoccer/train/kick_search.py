@@ -32,11 +32,9 @@ Generator's included, so a rerun resumes exactly where it stopped, and every val
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -44,26 +42,21 @@ import numpy as np
 
 from robosoccer.config import KickSearchConfig
 from robosoccer.envs.kick import FALLEN, KickEnv
-from robosoccer.files import write_atomically
-from robosoccer.learning.kick_keyframes import KeyframeKick, bounded, save_keyframe_kick, still
-from robosoccer.learning.kick_mdp import KICK_JOINTS
+from robosoccer.learning.kick_keyframes import KeyframeKick, bounded, save_keyframe_kick
 from robosoccer.train.drill import episode_seed
+from robosoccer.train.kick_search_state import (
+    SearchState,
+    append_curve,
+    in_opening,
+    load_progress,
+    opening_stream,
+    save_progress,
+    stage_generations,
+    start_state,
+    total_generations,
+)
 from robosoccer.train.runs import one_run_at_a_time, source_commit
 
-CURVE_FIELDS = (
-    "stage",
-    "opening",
-    "generation",
-    "episodes",
-    "mean_return",
-    "elite_return",
-    "best_return",
-    "elite_top_speed_mps",
-    "elite_fall_rate",
-    "elite_goal_rate",
-    "sigma_mean",
-    "wall_s",
-)
 STAGES = ("full", "power")
 
 
@@ -103,79 +96,12 @@ def play(env: KickEnv, kick: KeyframeKick, power: float, seed: int, wanted_speed
     )
 
 
-@dataclass
-class SearchState:
-    """Where the search stands (progress.json)."""
-
-    stage: str
-    generation: int
-    mean: list[float]
-    sigma: list[float]
-    best: list[float]
-    best_return: float
-    full: list[float] | None  # the full stage's result, once it is done
-    full_speed_mps: float | None
-    episodes: int
-    wall_s: float
-    rng: dict[str, Any]
-    stance_yaw_deg: float | None = None  # measured once the search is done
-    opening: int = 0  # the full stage's opening being searched (config.openings once the winner goes on)
-    line: int = 0  # the opening whose search this is (the winner's, once it goes on)
-    openings: list[dict[str, Any]] = field(default_factory=list)  # each finished opening, to go on from
-    curve_rows: int | None = None  # rows of curve.csv the state has finished (None: a run before openings)
-
-
-def _start_state(config: KickSearchConfig) -> SearchState:
-    mean = still(config.start_duration_s)
-    roll = np.array([joint.endswith("Roll") for joint in KICK_JOINTS])
-    sigma = np.empty_like(mean)
-    sigma[:, 0] = config.sigma_duration_s
-    sigma[:, 1:] = np.where(roll, config.sigma_roll_rad, config.sigma_pitch_rad)
-    rng = np.random.default_rng(_opening_stream(config, 0))
-    return SearchState(
-        "full",
-        0,
-        mean.ravel().tolist(),
-        sigma.ravel().tolist(),
-        mean.ravel().tolist(),
-        -math.inf,
-        None,
-        None,
-        0,
-        0.0,
-        dict(rng.bit_generator.state),
-        opening=0 if config.opening_generations > 0 else config.openings,
-        curve_rows=0,
-    )
-
-
-def _opening_stream(config: KickSearchConfig, opening: int) -> list[int]:
-    return [config.seed, 1] if opening == 0 else [config.seed, 1, opening]
-
-
-def stage_generations(config: KickSearchConfig, state: SearchState) -> int:
-    """The generation at which the state's stage (or the full stage's opening) ends."""
-    if state.stage == "power":
-        return config.generations_power
-    if in_opening(config, state):
-        return config.opening_generations
-    return config.opening_generations + config.generations_full
-
-
-def in_opening(config: KickSearchConfig, state: SearchState) -> bool:
-    return state.stage == "full" and config.opening_generations > 0 and state.opening < config.openings
-
-
-def total_generations(config: KickSearchConfig) -> int:
-    return config.openings * config.opening_generations + config.generations_full + config.generations_power
-
-
 class KickSearch:
     def __init__(self, config: KickSearchConfig, out: Path) -> None:
         self.config = config
         self.out = out
         self.env = KickEnv(config.env)
-        self.start_sigma = _start_state(config).sigma
+        self.start_sigma = start_state(config).sigma
 
     # --- scoring -----------------------------------------------------------------------------------
     def kick(self, state: SearchState, x: np.ndarray) -> KeyframeKick:
@@ -274,9 +200,9 @@ class KickSearch:
         }
         state.opening += 1
         if state.opening < c.openings:
-            start = _start_state(c)
+            start = start_state(c)
             state.mean, state.sigma, state.best, state.best_return = start.mean, start.sigma, start.best, -math.inf
-            state.rng = dict(np.random.default_rng(_opening_stream(c, state.opening)).bit_generator.state)
+            state.rng = dict(np.random.default_rng(opening_stream(c, state.opening)).bit_generator.state)
             state.generation, state.line = 0, state.opening
         else:
             winner = max(range(len(state.openings)), key=lambda k: state.openings[k]["validated_return"])
@@ -299,7 +225,7 @@ class KickSearch:
         if state.stage == "full":
             state.full = result.tolist()
             state.full_speed_mps = checked[chosen]["top_speed_mps"]
-            start = _start_state(self.config)
+            start = start_state(self.config)
             state.stage, state.generation = "power", 0
             state.mean, state.sigma = list(state.full), start.sigma
             state.rng = dict(np.random.default_rng([self.config.seed, 2]).bit_generator.state)  # the stage's own
@@ -307,49 +233,6 @@ class KickSearch:
         else:
             state.stage, state.mean = "done", result.tolist()
         return record
-
-
-def _load(out: Path, config: KickSearchConfig) -> tuple[SearchState, list[dict[str, Any]]]:
-    path = out / "progress.json"
-    if not path.exists():
-        return _start_state(config), []
-    saved = json.loads(path.read_text())
-    if KickSearchConfig.model_validate(saved["config"]) != config:  # a setting added since keeps its default
-        raise ValueError(f"{path}: the run was started with another config; use a new --out or the same config")
-    state = SearchState(**saved["state"])
-    _trim_curve(out, state)
-    return state, saved["validations"]
-
-
-def _trim_curve(out: Path, state: SearchState) -> None:
-    """Drop curve rows of generations the saved state has not finished (a crash after the row was written)."""
-    path = out / "curve.csv"
-    if not path.exists() or state.curve_rows is None:
-        return
-    with path.open(newline="") as handle:
-        rows = list(csv.DictReader(handle))
-    kept = rows[: state.curve_rows]
-    if len(kept) != len(rows):
-        with path.open("w", newline="") as handle:
-            writer = csv.DictWriter(handle, fieldnames=CURVE_FIELDS)
-            writer.writeheader()
-            writer.writerows(kept)
-
-
-def _save(out: Path, config: KickSearchConfig, state: SearchState, validations: list[dict[str, Any]]) -> None:
-    data = {"config": config.model_dump(mode="json"), "state": asdict(state), "validations": validations}
-    write_atomically(out / "progress.json", (json.dumps(data, indent=1) + "\n").encode())
-
-
-def _append_curve(out: Path, row: dict[str, Any]) -> None:
-    path = out / "curve.csv"
-    new = not path.exists()
-    fields = CURVE_FIELDS if new else path.read_text().split("\n", 1)[0].split(",")  # a run before openings
-    with path.open("a", newline="") as handle:
-        writer = csv.DictWriter(handle, fieldnames=fields, extrasaction="ignore")
-        if new:
-            writer.writeheader()
-        writer.writerow(row)
 
 
 @dataclass(frozen=True)
@@ -368,7 +251,7 @@ def search_kick(config: KickSearchConfig, out: str | Path, progress: bool = True
 
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    state, validations = _load(out, config)
+    state, validations = load_progress(out, config)
     search = KickSearch(config, out)
     total = total_generations(config)
     done = total if state.curve_rows is None else state.curve_rows
@@ -379,15 +262,15 @@ def search_kick(config: KickSearchConfig, out: str | Path, progress: bool = True
             if state.generation >= stage_generations(config, state):
                 finish = search.finish_opening if in_opening(config, state) else search.finish_stage
                 validations.append(finish(state))
-                _save(out, config, state, validations)
+                save_progress(out, config, state, validations)
                 continue
             started = time.perf_counter()
             row = search.generation(state)
             state.wall_s += time.perf_counter() - started
-            _append_curve(out, {**row, "wall_s": round(state.wall_s, 1)})
+            append_curve(out, {**row, "wall_s": round(state.wall_s, 1)})
             if state.curve_rows is not None:
                 state.curve_rows += 1
-            _save(out, config, state, validations)  # a crash before this: the rerun trims the curve
+            save_progress(out, config, state, validations)  # a crash before this: the rerun trims the curve
             bar.update(1)
             bar.set_postfix(stage=row["stage"], elite=row["elite_return"], speed=row["elite_top_speed_mps"])
         if state.stance_yaw_deg is None:
@@ -396,7 +279,7 @@ def search_kick(config: KickSearchConfig, out: str | Path, progress: bool = True
             validations.append(
                 {"stage": "stance", "direction_errors_deg": errors, "stance_yaw_deg": state.stance_yaw_deg}
             )
-            _save(out, config, state, validations)
+            save_progress(out, config, state, validations)
     except KeyboardInterrupt:
         interrupted = True
     finally:

@@ -52,6 +52,7 @@ from robosoccer.train.league import ROLES, League, Member
 from robosoccer.train.learners import BATCH_LEARNERS, batch_learner
 from robosoccer.train.loop import BatchLearner
 from robosoccer.train.runs import RunDirError, one_run_at_a_time, stop_on_sigint
+from robosoccer.train.selfplay_best import keep_best, log_validation
 from robosoccer.train.selfplay_files import Logs, RunState, claim_run_dir
 
 OTHER = {"striker": "keeper", "keeper": "striker"}
@@ -286,57 +287,6 @@ class SelfPlayRun:
             )
         return rows
 
-    def validate(self, member: Member) -> list[dict[str, Any]]:
-        """``member`` against the other role's baselines and start on the validation seeds; its score
-        (the share of those duels its side won) goes into the state."""
-        c = self.config
-        other = OTHER[member.role]
-        opponents = [m for m in self.league.of_role(other) if m.kind == "baseline"] + [self.league.get(f"{other}-0")]
-        spec = self.member_spec(member)
-        jobs, names = [], []
-        for opponent in opponents:
-            pair = (spec, self.member_spec(opponent))
-            for i in range(c.validation_duels):
-                jobs.append(self._job(c.validation_seed + i, *(pair if member.role == "striker" else pair[::-1])))
-                names.append(opponent.id)
-        results = self.backend.map(run_duel_job, jobs)
-        rows = []
-        for opponent_id, result in zip(names, results, strict=True):
-            won = result["goal"] if member.role == "striker" else not result["goal"]
-            rows.append(
-                {
-                    "phase": member.phase,
-                    "member": member.id,
-                    "role": member.role,
-                    "opponent": opponent_id,
-                    "seed": result["seed"],
-                    "outcome": result["outcome"],
-                    "won": int(won),
-                }
-            )
-        self.state.validation[member.id] = sum(r["won"] for r in rows) / len(rows)
-        return rows
-
-    def keep_best(self, member: Member) -> dict[str, Any] | None:
-        """After ``member``'s validation: it becomes its role's best, or the learner falls back."""
-        s = self.state
-        best = self.league.get(s.best[member.role])
-        if s.validation[member.id] >= s.validation[best.id]:
-            s.best[member.role] = member.id
-            return None
-        assert best.file is not None
-        self.learners[member.role] = BATCH_LEARNERS[learner_kind(self.config, member.role)].load(self.dir / best.file)
-        fallback = {
-            "phase": member.phase,
-            "role": member.role,
-            "checkpoint": member.id,
-            "score": s.validation[member.id],
-            "back_to": best.id,
-            "best_score": s.validation[best.id],
-        }
-        s.fallbacks.append(fallback)
-        return fallback
-
 
 @one_run_at_a_time
 def run_selfplay(
@@ -355,7 +305,7 @@ def run_selfplay(
     if config.validation_duels and not s.best:  # the starts' validation, once
         for role in ROLES:
             start = run.league.get(f"{role}-0")
-            _log_validation(run, start, logs)
+            log_validation(run, start, logs)
             s.best[role] = start.id
         logs.flush()
         run.checkpoint()
@@ -414,14 +364,6 @@ def _learner_won(row: dict[str, Any]) -> bool:
     return goal if row["learning"] == "striker" else not goal
 
 
-def _log_validation(run: SelfPlayRun, member: Member, logs: Logs) -> None:
-    rows = run.validate(member)
-    for row in rows:
-        logs.writers["validations"].writerow(row)
-    run.state.rows["validations"] += len(rows)
-    logs.board.add_scalar(f"validation/{member.role}", run.state.validation[member.id], run.state.duels_done)
-
-
 def _finish_phase(run: SelfPlayRun, role: str, logs: Logs) -> None:
     """The learner joins the league, plays its evaluation duels; the ratings move."""
     s = run.state
@@ -431,8 +373,8 @@ def _finish_phase(run: SelfPlayRun, role: str, logs: Logs) -> None:
         logs.writers["evaluations"].writerow(row)
     s.rows["evaluations"] += len(rows)
     if run.config.validation_duels:
-        _log_validation(run, member, logs)
-        fallback = run.keep_best(member)
+        log_validation(run, member, logs)
+        fallback = keep_best(run, member)
         if fallback is not None:
             logs.board.add_scalar(f"validation/{role}_fell_back", 1, s.duels_done)
     for m in run.league.members:
