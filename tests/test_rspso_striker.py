@@ -100,3 +100,23 @@ def test_it_plans_against_where_the_keepers_model_says_it_will_be_at_the_kick():
     wary.reset(np.random.default_rng(4))
     assert wary.plan_for(ball, 0.12)[0] > 0
     assert wary.plan_for(ball, -0.12)[0] > 0  # from -0.12 it does not drift: shoot away from it, to +y
+
+
+@pytest.mark.parametrize("keeper", ["keeper_rules", "keeper_q"])
+def test_it_never_plans_a_shot_that_stops_before_the_line(keeper):
+    """With the learned kick's model a soft shot from 3 m stops short; the keeper's slack cannot see that
+    (the ball reaches no point), so the stopping point itself is penalised."""
+    from robosoccer.rules.rolling import stopping_distance_m
+    from robosoccer.sim.field import GOAL_LINE_X_M
+
+    model = KickModel.load(POLICY_DIR / "kick_ps_model.json")
+    striker = RSPSOStriker(model)
+    striker.face(keeper)
+    for seed, ball in enumerate(([GOAL_LINE_X_M + 3.0, 0.0], [GOAL_LINE_X_M + 1.5, 1.3], [GOAL_LINE_X_M + 2.6, -1.5])):
+        striker.reset(np.random.default_rng(seed))
+        ball_xy = np.array(ball)
+        aim, power = striker.plan_for(ball_xy, 0.0)
+        distance = float(np.hypot(ball_xy[0] - GOAL_LINE_X_M, ball_xy[1]))
+        assert stopping_distance_m(model.speed(power)) > distance, (ball, aim, power)
+    soft = striker.fitness(np.array([0.0, striker.min_power]), np.array([GOAL_LINE_X_M + 3.0, 0.0]), 0.0)
+    assert soft > 10.0  # a miss

@@ -2,16 +2,17 @@
 
 At its one decision (the first step of a duel in skill mode) it reads, from its own observation, the
 ball, the goal posts and the keeper (heading frame), and puts them in the field frame of the duel's
-goal. It picks the best point T of the goal mouth against the keeper (``rules.aiming``) and searches
-the set-up (aim in [-1, 1], power in [``min_power``, 1]) with RSPSO: the fitness is the paper's
-sec^2 of the angle between the ball direction the kick model predicts for the set-up (the approach
-pose faces the aimed point; ``rules.kick_model`` adds the kick's own deviation) and the direction to
-T, plus penalties: when the ball would beat the keeper to T by less than ``SLACK_WANTED_S`` at that
-power (the missing seconds; the keeper model is a guess, so a near tie counts as lost), when the
-predicted line misses the goal mouth, and when the approach pose would put the striker's torso closer
-than ``STRIKER_CLEARANCE_M`` to the goal line (it cannot stand in the goal to face a point at a steep
-angle; T is chosen among the points it can face). Between equal aims a firmer shot is preferred by a
-small ``FIRM_SHOT_WEIGHT`` x (1 - power). ``decision`` keeps what it chose and why.
+goal. It picks the best point T of the goal mouth against the keeper (``rules.aiming``) and searches the
+set-up (aim in [-1, 1], power in [``min_power``, 1]) with RSPSO: the fitness is the paper's sec^2 of the
+angle between the ball direction the kick model predicts for the set-up (the approach pose faces the
+aimed point; ``rules.kick_model`` adds the kick's own deviation) and the direction to T, plus penalties:
+when the ball would beat the keeper to T by less than ``SLACK_WANTED_S`` at that power (the missing
+seconds; the keeper model is a guess, so a near tie counts as lost), when the predicted line misses the
+goal mouth or the ball would stop on the carpet before it is ``SHORT_MARGIN_M`` over the line (a short
+shot is no goal, and no keeper time makes it one), and when the approach pose would put the striker's
+torso closer than ``STRIKER_CLEARANCE_M`` to the goal line (it cannot stand in the goal to face a point
+at a steep angle; T is chosen among the points it can face). Between equal aims a firmer shot is
+preferred by a small ``FIRM_SHOT_WEIGHT`` x (1 - power). ``decision`` keeps what it chose and why.
 
 The keeper's times come from the model of the keeper it faces (``rules.keeper_model``): the match
 calls ``face(keeper_name)`` before a duel, and the striker reads that keeper's card
@@ -44,6 +45,7 @@ from robosoccer.rules.aiming import (
 from robosoccer.rules.keeper_fit import DuelEstimate, DuelTrace, adapt, estimate
 from robosoccer.rules.keeper_model import KeeperModel, model_for, prior
 from robosoccer.rules.kick_model import KickModel
+from robosoccer.rules.rolling import stopping_distance_m
 from robosoccer.rules.set_piece import aim_target_y, approach_torso_x
 from robosoccer.sim.field import BALL_RADIUS_M, GOAL_INNER_WIDTH_M, GOAL_LINE_X_M
 from robosoccer.spec import STRIKER, observed
@@ -53,6 +55,7 @@ INFEASIBLE_PENALTY = 10.0  # added (plus 100 per metre short) when the striker w
 STRIKER_CLEARANCE_M = 0.1  # the approach pose's torso stays this far in front of the goal line
 SLACK_WANTED_S = 0.2  # the ball should reach T this much before the keeper could
 FIRM_SHOT_WEIGHT = 0.01
+SHORT_MARGIN_M = 0.1  # the ball must roll this far past the goal line (its whole body over it)
 
 
 def goal_frame(observation: np.ndarray) -> tuple[np.ndarray, float]:
@@ -169,6 +172,12 @@ class RSPSOStriker:
         crossing = ball_xy[1] + math.tan(predicted) * (GOAL_LINE_X_M - ball_xy[0]) if heading_to_goal else math.inf
         if not abs(float(exit_y(ball_xy, crossing))) <= GOAL_INNER_WIDTH_M / 2 - BALL_RADIUS_M:
             value += MISS_PENALTY
+        # A ball that stops first reaches T "at an infinite time", which the keeper's slack cannot
+        # penalise: the stopping point itself must.
+        path_m = (ball_xy[0] - GOAL_LINE_X_M) / max(abs(math.cos(predicted)), 1e-6) + SHORT_MARGIN_M
+        short_of_line_m = path_m - stopping_distance_m(self.model.speed(power))
+        if short_of_line_m > 0:
+            value += MISS_PENALTY + short_of_line_m
         return value
 
     def search(self, ball_xy: np.ndarray, keeper_y: float | None):
