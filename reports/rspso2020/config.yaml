@@ -19,12 +19,14 @@ chunk: 20
 opponents:
 - empty
 - keeper_rules
+- keeper_q
+- keeper_dqn
 keeper_room_m: 0.45
 max_cycles: 900
 env:
   action_mode: skill
-  kick_controller: scripted
-  learned_kick: kick_q
+  kick_controller: learned
+  learned_kick: kick_ps
   shooter: striker
   reward_profile: sparse
   perception:
