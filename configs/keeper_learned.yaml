@@ -1,8 +1,8 @@
 # robosoccer train keeper_learned --config configs/keeper_learned.yaml --out runs/keeper_learned
-# keeper_learned: tabular Q-learning over (posture, |impact offset|, time to the keeper's line), one
-# policy for truth and noisy perception (training shots alternate them). Its shot lists (2521 training,
+# keeper_learned: tabular Q-learning over (posture, |impact offset|, time to the keeper's line) of its own
+# fit of the ball's path; one policy for truth and noisy perception (training shots alternate them). Its shot lists (2521 training,
 # 2522 validation) are its own, apart from fossel2010's (2012 training, 2015 validation, 2013 evaluation).
-episodes: 1600
+episodes: 2400
 seed: 2520
 shot_seed: 2521
 perceptions: [truth, noisy]
@@ -26,3 +26,6 @@ learner:
   state:
     impact_edges_m: [0.1, 0.2, 0.32, 0.46, 0.62, 0.8]   # |impact - keeper y|, + a bucket for no estimate
     time_edges_s: [0.3, 0.55, 0.8, 1.1, 1.5, 2.0]        # to the keeper's line, + a bucket for stops first
+    track: fitted           # the path fitted over its last second of sightings, not the env's two-sighting one
+    fit_window_s: 1.0
+    fit_speed_window_s: 0.4

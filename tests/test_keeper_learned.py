@@ -24,6 +24,7 @@ def info(offset=0.3, ahead=1.0, velocity=(-1.0, 0.0), posture="standing", approa
     keeper_xy = (-4.3, 0.1)
     return {
         "deciding": True,
+        "time_s": 1.0,
         "posture": posture,
         "action_mask": action_mask(posture),
         "ball": {
@@ -33,6 +34,7 @@ def info(offset=0.3, ahead=1.0, velocity=(-1.0, 0.0), posture="standing", approa
             "position_xy": (keeper_xy[0] + ahead, 0.0),
             "keeper_xy": keeper_xy,
             "velocity_xy": velocity,
+            "age_s": None,  # never seen: a fitting keeper has no sightings and keeps the env's estimate
         },
     }
 

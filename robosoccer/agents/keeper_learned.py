@@ -33,7 +33,9 @@ import numpy as np
 
 from robosoccer.config.keeper_learned import LearnedKeeperConfig
 from robosoccer.files import PolicyFileError, card_section, read_policy_card, write_card
+from robosoccer.learning.ball_fit import BallFit
 from robosoccer.learning.keeper_state import MIRRORED, KeeperTableError, LearnedDiscretiser, MeanQTable
+from robosoccer.sim.field import GOAL_LINE_X_M
 from robosoccer.spec import KEEPER_ACTIONS
 
 STAND_STILL = 0
@@ -50,6 +52,7 @@ class LearnedKeeper:
         self.settings = settings or LearnedKeeperConfig()
         s = self.settings
         self.discretiser = LearnedDiscretiser(s.state)
+        self.fit = BallFit(s.state.fit_window_s, s.state.fit_speed_window_s) if s.state.track == "fitted" else None
         self.table = table or MeanQTable(self.discretiser.shape, s.min_alpha, s.gamma, s.initial_q)
         if self.table.shape != self.discretiser.shape:
             raise KeeperTableError(f"table of shape {self.table.shape}, the state space is {self.discretiser.shape}")
@@ -67,6 +70,8 @@ class LearnedKeeper:
         self.rng = rng
         self._episode = []
         self._held = None
+        if self.fit is not None:
+            self.fit.reset()
         s = self.settings
         self._wait_until_s = 0.0  # exploring starts: the table's early waits get tried, whatever it prefers
         if self.learning and rng.random() < s.explore_wait_share:
@@ -78,8 +83,12 @@ class LearnedKeeper:
         return s.epsilon_start + (s.epsilon_end - s.epsilon_start) * done
 
     def act(self, observation: np.ndarray, info: dict[str, Any]) -> int:
+        if self.fit is not None:
+            self.fit.add(info)  # every sighting, also while a motion runs
         if not info.get("deciding", False):
             return STAND_STILL  # ignored by the env while a motion runs
+        if self.fit is not None:
+            info = {**info, "ball": self.fit.ball(info, GOAL_LINE_X_M)}
         state, mirrored = self.discretiser.state(info)
         if self._held == state:
             return STAND_STILL  # standing still goes on until the state changes

@@ -42,6 +42,13 @@ class LearnedStateConfig(StrictModel):
     deceleration_mps2: float = Field(
         CARPET_DECELERATION_MPS2, gt=0, description="the rolling law's deceleration (the carpet's)"
     )
+    track: Literal["perceived", "fitted"] = Field(
+        "fitted",
+        description="the ball's path: the env's estimate (two sightings) or the keeper's own fit over its "
+        "recent sightings (robosoccer.learning.ball_fit)",
+    )
+    fit_window_s: float = Field(1.0, gt=0, le=2.0, description="fitted: the sightings the line is drawn through")
+    fit_speed_window_s: float = Field(0.4, gt=0, le=2.0, description="fitted: the sightings the speed comes from")
 
     @model_validator(mode="after")
     def _edges(self) -> LearnedStateConfig:
