@@ -1,7 +1,9 @@
 # robosoccer train keeper_learned --config configs/keeper_learned.yaml --out runs/keeper_learned
 # keeper_learned: tabular Q-learning over (posture, |impact offset|, time to the keeper's line) of its own
-# fit of the ball's path; one policy for truth and noisy perception (training shots alternate them). Its shot lists (2521 training,
-# 2522 validation) are its own, apart from fossel2010's (2012 training, 2015 validation, 2013 evaluation).
+# fit of the ball's path; one policy for truth and noisy perception (training shots alternate them) and
+# for duels (every 4th episode). Its shot lists (2521 training, 2522 validation) and duel seeds are its
+# own, apart from fossel2010's shots (2012 training, 2015 validation, 2013 evaluation) and the duels
+# report's seeds (0-199).
 episodes: 2400
 seed: 2520
 shot_seed: 2521
@@ -11,6 +13,10 @@ validation_shots: 50        # per perception, greedy, on target counted
 validation_every: 200
 validation_shot_seed: 2522
 max_cycles: 240             # 4 s per shot at 60 Hz; a shot not in by then is kept out
+duel_every: 4               # every 4th training episode is a duel (the env's sparse reward), strikers in turn
+duel_strikers: [striker_scripted, rspso_striker]
+duel_max_cycles: 600        # 10 s at 60 Hz
+validation_duels: 10        # per striker, seeds 2523.., greedy; their save rate is a third of the validation mean
 env:
   reward_profile: sparse    # +1 kept out, -1 goal: what the targets count
 learner:

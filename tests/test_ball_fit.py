@@ -96,3 +96,12 @@ def test_the_ball_info_carries_the_fit_and_without_enough_sightings_the_perceive
     ball = fit.ball({**perceived, "time_s": 0.6}, LINE_X)
     assert ball["impact_y_m"] == pytest.approx(-0.3, abs=1e-9)
     assert ball["impact_offset_m"] == pytest.approx(-0.5, abs=1e-9) and ball["tracked"]
+
+
+def test_sighting_noise_on_a_ball_lying_still_is_not_taken_for_motion():
+    rng = np.random.default_rng(5)
+    moving_calls = 0
+    for _ in range(200):  # a ball on the mark seen with noisy perception's scatter at 1.4 m (about 9 cm)
+        still = [(i / 30, -3.2 + rng.normal(0, 0.09), rng.normal(0, 0.05)) for i in range(30)]
+        moving_calls += fitted(still, still[-1][0]).approaching
+    assert moving_calls <= 4

@@ -198,13 +198,15 @@ def _tiny(episodes, **extra):
 
 @pytest.mark.slow
 def test_a_resumed_training_equals_an_uninterrupted_one_and_its_policy_plays_a_duel(tmp_path, monkeypatch):
-    train_learned_keeper(_tiny(5), tmp_path / "whole", progress=False)
-    train_learned_keeper(_tiny(4), tmp_path / "parts", progress=False)  # stops at 4 ...
-    summary = train_learned_keeper(_tiny(5), tmp_path / "parts", progress=False)  # ... goes on to 5
+    duels = {"duel_every": 3, "duel_strikers": ["rspso_striker"], "validation_duels": 1, "duel_max_cycles": 240}
+    train_learned_keeper(_tiny(5, **duels), tmp_path / "whole", progress=False)
+    train_learned_keeper(_tiny(4, **duels), tmp_path / "parts", progress=False)  # stops at 4 ...
+    summary = train_learned_keeper(_tiny(5, **duels), tmp_path / "parts", progress=False)  # ... goes on to 5
     for name in ("episodes.csv", "validation.csv"):
         assert (tmp_path / "whole" / name).read_text() == (tmp_path / "parts" / name).read_text()
     rows = (tmp_path / "parts" / "episodes.csv").read_text().splitlines()
-    assert [r.rsplit(",", 1)[1] for r in rows[1:]] == ["truth", "noisy", "truth", "noisy", "truth"]
+    assert [r.rsplit(",", 1)[1] for r in rows[1:]] == ["truth", "noisy", "duel:rspso_striker", "noisy", "truth"]
+    assert (tmp_path / "parts" / "validation.csv").read_text().splitlines()[0] == "episode,save_rate,truth,noisy,duels"
     whole = LearnedKeeper.load(tmp_path / "whole" / "checkpoint" / "keeper_learned.npz")
     parts = LearnedKeeper.load(tmp_path / "parts" / "checkpoint" / "keeper_learned.npz")
     assert np.array_equal(whole.table.q, parts.table.q) and parts.episodes == 5

@@ -8,18 +8,19 @@ under the carpet's rolling law. It trains on launched shots with the ``sparse`` 
 
 from __future__ import annotations
 
-from typing import ClassVar, Literal
+from typing import Any, ClassVar, Literal
 
 from pydantic import Field, model_validator
 
 from robosoccer.config.base import StrictModel
 from robosoccer.config.env import PenaltyEnvConfig
 from robosoccer.config.keeper import KeeperRulesConfig
-from robosoccer.config.presets import KEEPER_DRILL, EnvPresetModel
+from robosoccer.config.presets import KEEPER_DRILL, SKILL_DUEL, EnvPresetModel
 from robosoccer.sim.materials import CARPET_DECELERATION_MPS2
 from robosoccer.spec.actions import KEEPER_ACTIONS
 
 LEARNED_DRILL = {**KEEPER_DRILL, "reward_profile": "sparse"}
+LEARNED_DUEL = {**SKILL_DUEL, "reward_profile": "sparse"}
 LAUNCHED_SKILL = {"action_mode": "skill", "shooter": "launcher"}
 
 
@@ -118,6 +119,31 @@ class LearnedKeeperTrainConfig(EnvPresetModel):
     max_cycles: int = Field(240, ge=1, description="control steps per shot before a timeout (kept out)")
     env: PenaltyEnvConfig = PenaltyEnvConfig(**LEARNED_DRILL)
     learner: LearnedKeeperConfig = LearnedKeeperConfig()
+    duel_every: int = Field(
+        0, ge=0, description="every n-th training episode is a duel against duel_strikers in turn; 0: drills only"
+    )
+    duel_strikers: tuple[str, ...] = Field(("striker_scripted", "rspso_striker"), min_length=1)
+    duel_env: PenaltyEnvConfig = Field(
+        PenaltyEnvConfig(**LEARNED_DUEL), description="the duels' env: a skill duel, the striker robot shooting"
+    )
+    duel_max_cycles: int = Field(600, ge=1, description="control steps per duel before a timeout (kept out)")
+    validation_duels: int = Field(0, ge=0, description="greedy duels per duel striker at each validation")
+    validation_duel_seed: int = Field(2523, ge=0, description="the validation duels' seeds start here")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _duel_defaults(cls, data: Any) -> Any:
+        """A YAML ``duel_env`` says only what differs from a skill duel with the sparse reward."""
+        if isinstance(data, dict) and isinstance(data.get("duel_env"), dict):
+            data = {**data, "duel_env": {**LEARNED_DUEL, **data["duel_env"]}}
+        return data
+
+    @model_validator(mode="after")
+    def _duels(self) -> LearnedKeeperTrainConfig:
+        wrong = {k: getattr(self.duel_env, k) for k, v in SKILL_DUEL.items() if getattr(self.duel_env, k) != v}
+        if wrong:
+            raise ValueError(f"duel_env must be a skill duel ({SKILL_DUEL}), it has {wrong}")
+        return self
 
 
 class KeeperEvalConfig(EnvPresetModel):

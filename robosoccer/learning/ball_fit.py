@@ -4,7 +4,8 @@ The env's estimate (``perception.keeper_view``) draws the path through two sight
 so with ``noisy`` perception (a few cm plus 5% of the range) its impact point is off by 0.16 m (median)
 half a second into a shot. A ball on carpet rolls straight, so every sighting since the kick lies on one
 line: a total least-squares line through the last ``window_s`` of sightings gives the direction, and a
-straight-line fit of the distance along it against time over the last ``speed_window_s`` gives the speed.
+straight-line fit of the distance along it against time over the last ``speed_window_s`` gives the speed
+(a ball counts as moving only if that speed stands clear of the fit's own standard error).
 Sightings of the ball lying still before a kick lie on that line too (where it starts), so they do not
 bend it. Sums are exactly rounded (``math.fsum``) and the direction is closed-form, so the fit is the same
 on every CPU.
@@ -17,7 +18,8 @@ from dataclasses import dataclass
 from typing import Any
 
 MIN_SIGHTINGS = 3
-MIN_SPEED_MPS = 0.05  # slower is a ball lying still with sighting noise
+MIN_SPEED_MPS = 0.05  # slower is a ball lying still
+MOTION_SIGMAS = 3.0  # and a speed within this many standard errors of 0 is sighting noise on a still ball
 
 
 @dataclass(frozen=True)
@@ -57,10 +59,13 @@ def along_axis(sightings, now_s: float, line_x_m: float, centre, direction) -> F
     stt = math.fsum((t - tm) ** 2 for t in times)
     slope = math.fsum((t - tm) * (a - am) for t, a in zip(times, along, strict=True)) / stt if stt > 0 else 0.0
     now_along = am + slope * (now_s - tm)
+    residual = math.fsum((a - am - slope * (t - tm)) ** 2 for t, a in zip(times, along, strict=True))
+    slope_error = math.sqrt(residual / (len(times) - 2) / stt) if stt > 0 and len(times) > 2 else math.inf
     if slope < 0:
         dx, dy, slope, now_along = -dx, -dy, -slope, -now_along
     position = (cx + now_along * dx, cy + now_along * dy)
-    approaching = slope > MIN_SPEED_MPS and dx < 0
+    moving = slope > max(MIN_SPEED_MPS, MOTION_SIGMAS * slope_error)
+    approaching = moving and dx < 0
     impact = position[1] + (line_x_m - position[0]) * dy / dx if approaching else None
     return FittedPath(position, (slope * dx, slope * dy), slope, approaching, impact)
 

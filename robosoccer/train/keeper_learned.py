@@ -18,12 +18,16 @@ from pathlib import Path
 from typing import Any
 
 from robosoccer.agents.keeper_learned import LearnedKeeper
+from robosoccer.agents.registry import make_policy
 from robosoccer.config import PenaltyEnvConfig
 from robosoccer.config.keeper_learned import LearnedKeeperTrainConfig
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.files import write_atomically
+from robosoccer.match import DuelResult
+from robosoccer.rules.referee import GOAL
 from robosoccer.rules.shots import draw_shot, shot_rng
-from robosoccer.train.drill import ShotResult
+from robosoccer.sim.scene import KEEPER, STRIKER
+from robosoccer.train.drill import ShotResult, episode_seed
 from robosoccer.train.keeper import CSV_FIELDS, TrainSummary
 from robosoccer.train.learners import LearnedKeeperLearner
 from robosoccer.train.loop import Course, Episode, train
@@ -40,13 +44,23 @@ def perception_env(config: LearnedKeeperTrainConfig, mode: str) -> PenaltyEnv:
 
 
 class PerceptionEnvs:
-    """One env per perception the keeper trains for (the loop closes it as one)."""
+    """One env per perception the keeper trains for, and the duels' env with its strikers if it plays
+    duels (the loop closes them as one)."""
 
     def __init__(self, config: LearnedKeeperTrainConfig) -> None:
         self.envs = {mode: perception_env(config, mode) for mode in config.perceptions}
+        plays_duels = config.duel_every > 0 or config.validation_duels > 0
+        self.duel = PenaltyEnv(config.duel_env, max_cycles=config.duel_max_cycles) if plays_duels else None
+
+    def striker(self, name: str) -> Any:
+        """A new striker for every duel: one that adapts to the keeper it faced (rspso_striker) would
+        carry the duels before into this one, and a resumed run would not be the uninterrupted one."""
+        if self.duel is None:
+            raise RuntimeError("this run plays no duels")
+        return make_policy(name, self.duel, STRIKER)
 
     def close(self) -> None:
-        for env in self.envs.values():
+        for env in [*self.envs.values(), *([self.duel] if self.duel else [])]:
             env.close()
 
 
@@ -82,8 +96,32 @@ class LearnedKeeperCourse(Course):
     def make_env(self) -> PerceptionEnvs:
         return PerceptionEnvs(self.config)
 
-    def play(self, env: PerceptionEnvs, index: int) -> tuple[ShotResult, dict[str, Any]]:
+    def duel_striker(self, index: int) -> str | None:
+        """The striker training episode ``index`` is a duel against, None for a drill."""
+        every = self.config.duel_every
+        if every == 0 or (index + 1) % every:
+            return None
+        return self.config.duel_strikers[(index // every) % len(self.config.duel_strikers)]
+
+    def play(self, env: PerceptionEnvs, index: int) -> tuple[ShotResult | DuelResult, dict[str, Any]]:
         c = self.config
+        striker = self.duel_striker(index)
+        if striker is not None:
+            assert env.duel is not None
+            duel = self.learner.duel(env.duel, env.striker(striker), episode_seed(c.seed, index))
+            conceded = duel.outcome == GOAL
+            self.record.goals += conceded
+            return duel, {
+                "episode": index + 1,
+                "outcome": duel.outcome,
+                "reward": duel.rewards[KEEPER],
+                "conceded": int(conceded),
+                "goals_so_far": self.record.goals,
+                "time_s": round(duel.cycles / c.duel_env.control_hz, 4),
+                "keeper_fallen": duel.keeper_fallen,
+                "perception": f"duel:{striker}",
+                **self.learner.diagnostics(),
+            }
         mode = c.perceptions[index % len(c.perceptions)]
         shot = draw_shot(shot_rng(c.shot_seed, index), c.env.shots)
         result: ShotResult = self.learner.act(env.envs[mode], Episode(index, c.seed, shot))
@@ -98,7 +136,7 @@ class LearnedKeeperCourse(Course):
             **self.learner.diagnostics(),
         }
 
-    def postfix(self, result: ShotResult, episodes: int) -> dict[str, Any]:
+    def postfix(self, result: ShotResult | DuelResult, episodes: int) -> dict[str, Any]:
         return {"goals": self.record.goals, "rate": f"{self.record.goals / episodes:.2f}"}
 
     def validate(self, env: PerceptionEnvs, run_dir: Path, rows: list[dict[str, Any]]) -> None:
@@ -113,12 +151,22 @@ class LearnedKeeperCourse(Course):
             ]
             on_target = [r for r in results if r.on_target]
             check[mode] = sum(not r.conceded for r in on_target) / max(1, len(on_target))
-        check["save_rate"] = sum(check[mode] for mode in c.perceptions) / len(c.perceptions)
+        parts: list[str] = list(c.perceptions)
+        if c.validation_duels:
+            assert env.duel is not None
+            outcomes = [
+                self.learner.duel(env.duel, env.striker(name), c.validation_duel_seed + j, learn=False).outcome
+                for name in c.duel_strikers
+                for j in range(c.validation_duels)
+            ]
+            check["duels"] = sum(outcome != GOAL for outcome in outcomes) / len(outcomes)
+            parts.append("duels")
+        check["save_rate"] = sum(check[part] for part in parts) / len(parts)
         record.validations.append(check)
         if record.best_validation is None or check["save_rate"] > record.best_validation:
             record.best_validation, record.best_episode = check["save_rate"], record.episodes_done
             self.learner.save(run_dir / self.policy_name, **self.card(rows))
-        columns = ["episode", "save_rate", *c.perceptions]
+        columns = ["episode", "save_rate", *parts]
         lines = [",".join(columns)] + [
             ",".join(str(v[k]) if k == "episode" else f"{v[k]:.4f}" for k in columns) for v in record.validations
         ]

@@ -20,6 +20,7 @@ from robosoccer.envs.kick import KickEnv
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.learning.kick_q import KickEpisode, KickLearner
 from robosoccer.learning.qtable import QTable, QTableError
+from robosoccer.match import DuelResult, play_duel
 from robosoccer.train.drill import ShotResult, episode_seed, play_shot
 from robosoccer.train.loop import Episode
 from robosoccer.train.runs import RunDirError
@@ -118,6 +119,16 @@ class LearnedKeeperLearner:
             self._epsilon = self.agent.epsilon()
         try:
             return play_shot(env, self.agent, episode.setup, episode.index, episode.seed)
+        finally:
+            self.agent.learning = learning
+
+    def duel(self, env: PenaltyEnv, striker: Any, seed: int, learn: bool = True) -> DuelResult:
+        """One duel against ``striker`` (a policy), learning from its outcome if ``learn``."""
+        learning, self.agent.learning = self.agent.learning, learn
+        if learn:
+            self._epsilon = self.agent.epsilon()
+        try:
+            return play_duel(env, striker, self.agent, seed)
         finally:
             self.agent.learning = learning
 
