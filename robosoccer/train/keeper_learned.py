@@ -31,7 +31,7 @@ from robosoccer.train.drill import ShotResult, episode_seed
 from robosoccer.train.keeper import CSV_FIELDS, TrainSummary
 from robosoccer.train.learners import LearnedKeeperLearner
 from robosoccer.train.loop import Course, Episode, train
-from robosoccer.train.runs import one_run_at_a_time
+from robosoccer.train.runs import one_run_at_a_time, source_commit
 
 LEARNED_CSV_FIELDS = (*CSV_FIELDS, "perception")
 POLICY_NAME = "keeper_learned.npz"
@@ -85,6 +85,7 @@ class LearnedKeeperCourse(Course):
 
     def __init__(self, config: LearnedKeeperTrainConfig) -> None:
         super().__init__(config, LearnedKeeperLearner(LearnedKeeper(config.learner, learning=True)), LearnedRecord)
+        self.source_commit = source_commit()  # of this process: a resumed run names the code it went on with
 
     @property
     def validations(self) -> int:
@@ -175,6 +176,7 @@ class LearnedKeeperCourse(Course):
     def card(self, rows: list[dict[str, Any]]) -> dict[str, Any]:
         return {
             "training": self.config.model_dump(mode="json"),
+            "source_commit": self.source_commit,
             "seed": self.config.seed,
             "episodes": self.record.episodes_done,
             "goals_conceded_in_training": self.record.goals,
