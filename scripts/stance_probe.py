@@ -73,6 +73,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.duels < 1:
         parser.error("--duels must be at least 1")
+    commit = source_commit()  # the code that plays the duels, whatever is committed while they run
     rows = []
     with tqdm(total=len(STRIKERS) * len(args.times) * args.duels, unit="duel") as bar:
         for striker in STRIKERS:
@@ -89,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
     lines = [
         "# What the striker's stance tells a keeper",
         "",
-        f"Made with `{command.strip()}` at {source_commit()}. A hand-written stance reader (the script's "
+        f"Made with `{command.strip()}` at {commit}. A hand-written stance reader (the script's "
         f"docstring) dives at its first decision from the time below to the side the striker's heading shows "
         f"(holding within {args.hold} m); duels on seeds 0-{args.duels - 1}, truth perception, the default "
         "penalty config. Both shipped kicks touch the ball at 1.66 s.",
