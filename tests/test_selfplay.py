@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robosoccer.train.league import League, Member, expected_score
+from robosoccer.train.league import PFSP_FLOOR, League, Member, expected_score, pfsp_weights, weighted_index
 
 REPO = Path(__file__).resolve().parents[1]
 SMALL = REPO / "configs" / "selfplay_small.yaml"
@@ -179,6 +179,32 @@ def test_a_checkpoint_below_its_roles_best_sends_the_learner_back_to_the_best(tm
     run.state.validation[better.id] = 0.6  # as good as the best: kept, and the learner goes on
     assert keep_best(run, better) is None
     assert run.current("keeper").id == "keeper-2" and run.learners["keeper"].agent.table.values(state)[0] == 123.0
+
+
+def test_pfsp_draws_the_opponents_a_learner_sometimes_beats_most_often(tmp_path):
+    even, far_above, far_below = (
+        Member(n, "striker", "baseline", r) for n, r in (("e", 1000), ("a", 1600), ("b", 400))
+    )
+    weights = pfsp_weights(1000.0, [even, far_above, far_below])
+    assert weights[0] == pytest.approx(0.25 + PFSP_FLOOR)
+    assert weights[1] == pytest.approx(weights[2]) and PFSP_FLOOR < weights[1] < PFSP_FLOOR + 0.04
+    assert [weighted_index([1.0, 2.0, 1.0], u) for u in (0.0, 0.24, 0.26, 0.74, 0.76, 0.999)] == [0, 0, 1, 1, 2, 2]
+
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.backends import LocalBackend
+    from robosoccer.train.selfplay import SelfPlayRun
+
+    config = load_yaml(SMALL, SelfPlayConfig).model_copy(
+        update={"opponent_weighting": "pfsp", "latest_share": 0.0, "batch_duels": 400}
+    )
+    run = SelfPlayRun(config, tmp_path, LocalBackend(1))
+    run.start_or_resume()
+    strikers = run.league.of_role("striker")
+    keeper = run.current("keeper")
+    strikers[0].rating, strikers[1].rating = keeper.rating, keeper.rating + 900  # one even, one out of reach
+    drawn = [m.id for m in run.opponents_for_batch(0, 0)]
+    assert drawn.count(strikers[0].id) > 3 * drawn.count(strikers[1].id) > 0
+    assert drawn == [m.id for m in run.opponents_for_batch(0, 0)]  # the batch's own Generator
 
 
 def test_a_shipped_keeper_is_fine_tuned_with_the_runs_step_size_in_its_own_state_space():

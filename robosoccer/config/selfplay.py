@@ -81,6 +81,11 @@ class SelfPlayConfig(SkillDuelModel):
     duels_per_phase: int = Field(200, ge=1)
     batch_duels: int = Field(20, ge=1, description="duels played with the learner frozen (a checkpoint after each)")
     latest_share: float = Field(0.5, ge=0, le=1, description="share of duels against the newest opponent checkpoint")
+    opponent_weighting: Literal["uniform", "pfsp"] = Field(
+        "uniform",
+        description="the other duels' opponents: uniform over the other role's members, or pfsp: weighted "
+        "p (1 - p) + 0.05, p the learner's Elo expected score against each (train/league.pfsp_weights)",
+    )
     eval_duels: int = Field(20, ge=1, description="greedy duels of a new member against each opponent")
     eval_seed: int = Field(100_000, ge=0, description="evaluation duel i has seed eval_seed + i, in every pairing")
     final_eval_duels: int = Field(

@@ -7,6 +7,7 @@ in the order given (Elo: expected score 1 / (1 + 10^((R_other - R) / 400)), R +=
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -15,6 +16,31 @@ ROLES = ("striker", "keeper")
 
 def expected_score(rating: float, other: float) -> float:
     return 1.0 / (1.0 + 10.0 ** ((other - rating) / 400.0))
+
+
+PFSP_FLOOR = 0.05  # every opponent keeps some weight: a rating can be wrong
+
+
+def pfsp_weights(rating: float, opponents: list[Member]) -> list[float]:
+    """Prioritised fictitious self-play: each opponent's weight p (1 - p) + PFSP_FLOOR, p the expected
+    score of a learner rated ``rating`` against it, so the opponents it sometimes beats come most often
+    and the ones it always or never beats (nothing to learn from either) least. Rounded to 1e-9, so a
+    last-bit difference in the library's power function cannot move a draw."""
+    weights = []
+    for opponent in opponents:
+        p = expected_score(rating, opponent.rating)
+        weights.append(round(p * (1.0 - p) + PFSP_FLOOR, 9))
+    return weights
+
+
+def weighted_index(weights: list[float], u: float) -> int:
+    """The index a uniform ``u`` in [0, 1) falls on when the weights are laid end to end."""
+    total, edge = math.fsum(weights), 0.0
+    for i, weight in enumerate(weights):
+        edge += weight
+        if u * total < edge:
+            return i
+    return len(weights) - 1
 
 
 @dataclass

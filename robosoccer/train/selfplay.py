@@ -48,7 +48,7 @@ from robosoccer.config import QLearnerConfig, SelfPlayConfig
 from robosoccer.files import POLICY_DIR, write_atomically
 from robosoccer.train.backends import LocalBackend, RayBackend
 from robosoccer.train.duel_jobs import SUFFIX, DuelJob, close_envs, learner_spec, run_duel_job
-from robosoccer.train.league import ROLES, League, Member
+from robosoccer.train.league import ROLES, League, Member, pfsp_weights, weighted_index
 from robosoccer.train.learners import BATCH_LEARNERS, batch_learner
 from robosoccer.train.loop import BatchLearner
 from robosoccer.train.runs import RunDirError, one_run_at_a_time, stop_on_sigint
@@ -213,12 +213,15 @@ class SelfPlayRun:
         pool = self.league.of_role(OTHER[role])
         newest = self.current(OTHER[role])
         rng = np.random.default_rng([c.seed, phase, batch, 1])
+        weights = pfsp_weights(self.current(role).rating, pool) if c.opponent_weighting == "pfsp" else None
         chosen = []
         for _ in range(c.batch_duels):
             if newest is not None and rng.random() < c.latest_share:
                 chosen.append(newest)
-            else:
+            elif weights is None:
                 chosen.append(pool[int(rng.integers(len(pool)))])
+            else:
+                chosen.append(pool[weighted_index(weights, float(rng.random()))])
         return chosen
 
     def _job(self, seed: int, striker: dict[str, Any], keeper: dict[str, Any]) -> DuelJob:
