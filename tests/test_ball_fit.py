@@ -96,6 +96,12 @@ def test_the_ball_info_carries_the_fit_and_without_enough_sightings_the_perceive
     ball = fit.ball({**perceived, "time_s": 0.6}, LINE_X)
     assert ball["impact_y_m"] == pytest.approx(-0.3, abs=1e-9)
     assert ball["impact_offset_m"] == pytest.approx(-0.5, abs=1e-9) and ball["tracked"]
+    # a still ball: not known to lie still until it has been seen a while without moving
+    fit.sightings = [(i / 30, -3.2, 0.0) for i in range(6)]
+    assert not fit.ball({**perceived, "time_s": 0.2}, LINE_X)["tracked"]
+    fit.sightings = [(i / 30, -3.2, 0.0) for i in range(30)]
+    ball = fit.ball({**perceived, "time_s": 1.0}, LINE_X)
+    assert ball["tracked"] and not ball["approaching"] and ball["impact_offset_m"] is None
 
 
 def test_sighting_noise_on_a_ball_lying_still_is_not_taken_for_motion():

@@ -60,8 +60,10 @@ def test_state_is_impact_distance_time_to_line_and_posture_seen_from_the_balls_s
     # a ball that stops first, and one without an estimate, have buckets of their own
     stops = d.state(info(ahead=3.0, velocity=(-0.5, 0.0)))[0]
     assert math.isinf(d.time_to_line_s(3.0, (-0.5, 0.0))) and stops[2] == len(time_edges) + 1
+    # without an impact point: not seen moving yet (a drill's start), or seen and not coming (a ball on
+    # the mark before the kick, or going away): two states, so a duel's wait does not teach a drill's start
     assert d.state(info(tracked=False))[0] == (0, len(impact_edges) + 1, 0)
-    assert d.state(info(approaching=False))[0] == (0, len(impact_edges) + 1, 0)
+    assert d.state(info(approaching=False))[0] == (0, len(impact_edges) + 1, 1)
     assert d.shape == (4, len(impact_edges) + 2, len(time_edges) + 2)
 
 

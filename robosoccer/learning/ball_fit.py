@@ -20,6 +20,7 @@ from typing import Any
 MIN_SIGHTINGS = 3
 MIN_SPEED_MPS = 0.05  # slower is a ball lying still
 MOTION_SIGMAS = 3.0  # and a speed within this many standard errors of 0 is sighting noise on a still ball
+STILL_AFTER_S = 0.5  # a ball seen this long without moving lies still; before that the fit cannot tell yet
 
 
 @dataclass(frozen=True)
@@ -30,7 +31,8 @@ class FittedPath:
     position_xy: tuple[float, float]
     velocity_xy: tuple[float, float]
     speed_mps: float
-    approaching: bool
+    moving: bool  # its speed stands clear of the fit's noise
+    approaching: bool  # moving, towards -x
     impact_y_m: float | None
 
 
@@ -67,7 +69,7 @@ def along_axis(sightings, now_s: float, line_x_m: float, centre, direction) -> F
     moving = slope > max(MIN_SPEED_MPS, MOTION_SIGMAS * slope_error)
     approaching = moving and dx < 0
     impact = position[1] + (line_x_m - position[0]) * dy / dx if approaching else None
-    return FittedPath(position, (slope * dx, slope * dy), slope, approaching, impact)
+    return FittedPath(position, (slope * dx, slope * dy), slope, moving, approaching, impact)
 
 
 class BallFit:
@@ -105,11 +107,13 @@ class BallFit:
         return along_axis(recent, now_s, line_x_m, centre, direction)
 
     def ball(self, info: dict[str, Any], line_x_m: float) -> dict[str, Any]:
-        """The info's ``ball`` with the fitted path in place of the perceived one (as it was without a fit)."""
+        """The info's ``ball`` with the fitted path in place of the perceived one (as it was without a fit).
+        ``tracked`` says the fit knows: the ball moves, or it has been seen ``STILL_AFTER_S`` without moving."""
         ball = dict(info["ball"])
         path = self.path(float(info["time_s"]), line_x_m)
         if path is None:
             return ball
+        seen_for_s = self.sightings[-1][0] - self.sightings[0][0]
         ball.update(
             position_xy=path.position_xy,
             velocity_xy=path.velocity_xy,
@@ -117,6 +121,6 @@ class BallFit:
             approaching=path.approaching,
             impact_y_m=path.impact_y_m,
             impact_offset_m=None if path.impact_y_m is None else path.impact_y_m - ball["keeper_xy"][1],
-            tracked=True,
+            tracked=path.moving or seen_for_s >= STILL_AFTER_S,
         )
         return ball

@@ -5,7 +5,10 @@ State = (posture, impact bucket, time bucket), ints, always seen from the side t
 - impact bucket: |perceived impact point - keeper y| (``LearnedStateConfig.impact_edges_m``), the last
   bucket meaning no estimate (not tracked yet, or not approaching);
 - time bucket: the ball's time to the keeper's line along its path under the rolling law
-  (``rules.rolling.arrival_time_s``), the last bucket meaning it stops first (0 without an estimate).
+  (``rules.rolling.arrival_time_s``), the last bucket meaning it stops first. Without an impact
+  point it says why: 0 the ball is not tracked yet (a drill's first instants), 1 it is tracked and not
+  coming (on the mark before a duel's kick, or going away), so a duel's long wait before the kick
+  does not teach the table what to do at a drill's start.
 A ball coming to the keeper's right is mirrored: its state is that of the same ball to the left, and
 the actions are swapped (``MIRRORED``), so both sides learn from every shot. A left/right split of the
 pitch is the one symmetry of the drill (the keeper starts within 0.15 m of the goal's centre).
@@ -68,8 +71,8 @@ class LearnedDiscretiser:
         side = {"standing": 0, "lying_left": 1, "lying_right": 2}.get(posture, 3)
         if mirrored and side in (1, 2):
             side = 3 - side
-        if offset is None:
-            return (side, len(self.impact), 0), False
+        if offset is None:  # time bucket 0: not tracked yet; 1: tracked and not coming (still, or going away)
+            return (side, len(self.impact), int(bool(ball.get("tracked", False)))), False
         ahead = ball["position_xy"][0] - ball["keeper_xy"][0]
         seconds = self.time_to_line_s(ahead, ball["velocity_xy"])
         time = len(self.time) if not np.isfinite(seconds) else self.time.index(seconds)
