@@ -5,8 +5,8 @@ phases: 8
 first_role: keeper
 duels_per_phase: 200
 batch_duels: 20          # the learner is frozen within a batch; a checkpoint after each
-latest_share: 0.0        # share of a phase's duels against the newest opponent checkpoint (pfsp weighs it in)
-opponent_weighting: pfsp # the rest drawn by p (1 - p) + 0.05, p the learner's Elo expected score: docs/selfplay.md
+latest_share: 0.5        # share of a phase's duels against the newest opponent checkpoint
+opponent_weighting: uniform  # or pfsp: tried, no better for the keeper (docs/selfplay.md)
 eval_duels: 20           # greedy duels of a new member against each member of the other role
 eval_seed: 100000
 final_eval_duels: 200    # at the end: each role's best, its start and the baselines, every pairing
