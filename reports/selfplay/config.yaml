@@ -7,6 +7,8 @@ latest_share: 0.5
 eval_duels: 20
 eval_seed: 100000
 final_eval_duels: 200
+validation_duels: 40
+validation_seed: 200000
 elo_k: 16.0
 initial_rating: 1000.0
 baseline_strikers:
@@ -48,7 +50,7 @@ keeper:
   learner: keeper_q
   init: shipped
   q:
-    alpha: 0.5
+    alpha: 0.1
     gamma: 0.5
     alpha_schedule: constant
     selection: softmax
@@ -92,8 +94,8 @@ keeper:
     reward_scale: 0.01
 env:
   action_mode: skill
-  kick_controller: scripted
-  learned_kick: kick_q
+  kick_controller: learned
+  learned_kick: kick_ps
   shooter: striker
   reward_profile: fossel2010
   perception:
@@ -155,6 +157,22 @@ env:
     moving_speed_mps: 0.1
     stop_speed_mps: 0.03
     stop_time_s: 0.5
+    decide_early: true
+    watch_early: false
+    early_line_margin_m: 0.1
+    early_post_margin_m: 0.05
+    early_robot_margin_m: 0.3
+    early_reach_speed_mps: 1.5
+    early_reach_cap_m: 1.0
+    early_slip_mps: 0.05
+  physics:
+    carpet_deceleration_mps2: 0.35
+    ball_carpet_friction: 0.6
+    ball_spinning_friction: 0.0008
+    ball_carpet_restitution: 0.3
+    ball_robot_restitution: 0.45
+    ball_goal_restitution: 0.5
+    link_damping: 0.0
   render:
     width_px: 320
     height_px: 240
