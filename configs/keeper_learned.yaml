@@ -4,13 +4,13 @@
 # for duels (every 4th episode). Its shot lists (2521 training, 2522 validation) and duel seeds are its
 # own, apart from fossel2010's shots (2012 training, 2015 validation, 2013 evaluation) and the duels
 # report's seeds (0-199).
-episodes: 2400
+episodes: 6000
 seed: 2520
 shot_seed: 2521
 perceptions: [truth, noisy]
 checkpoint_every: 50
-validation_shots: 50        # per perception, greedy, on target counted
-validation_every: 200
+validation_shots: 100       # per perception, greedy, on target counted (50 picked a lucky checkpoint)
+validation_every: 400
 validation_shot_seed: 2522
 max_cycles: 240             # 4 s per shot at 60 Hz; a shot not in by then is kept out
 duel_every: 4               # every 4th training episode is a duel (the env's sparse reward), strikers in turn
@@ -22,13 +22,14 @@ env:
 learner:
   actions: [stand_still, strafe_left, strafe_right, dive_left, dive_right, stand_up]
   gamma: 1.0
-  min_alpha: 0.1            # bootstrapped targets change as it learns: never average over all of them
+  min_alpha: 0.03           # never average over all targets (they change as it learns), but over ~30: a value
+                            # of +-1 outcomes keeps a spread of up to 0.12 (sd) at 0.03, 0.23 at 0.1
   initial_q: 0.5            # optimistic, ties to stand_still: every skill gets tried where waiting failed
   explore_wait_share: 0.5   # exploring starts: half the shots stand still up to a random moment ...
   explore_wait_max_s: 1.5   # ... uniform in [0, 1.5] s
   epsilon_start: 0.05       # a random allowed action at this share of the decisions ...
-  epsilon_end: 0.01         # ... falling linearly to this over 1200 shots
-  epsilon_decay_episodes: 1200
+  epsilon_end: 0.01         # ... falling linearly to this over 3000 episodes
+  epsilon_decay_episodes: 3000
   state:
     impact_edges_m: [0.1, 0.2, 0.32, 0.46, 0.62, 0.8]   # |impact - keeper y|, + a bucket for no estimate
     time_edges_s: [0.3, 0.55, 0.8, 1.1, 1.5, 2.0]        # to the keeper's line, + a bucket for stops first

@@ -207,7 +207,7 @@ def test_a_resumed_training_equals_an_uninterrupted_one_and_its_policy_plays_a_d
     for name in ("episodes.csv", "validation.csv"):
         assert (tmp_path / "whole" / name).read_text() == (tmp_path / "parts" / name).read_text()
     rows = (tmp_path / "parts" / "episodes.csv").read_text().splitlines()
-    assert [r.rsplit(",", 1)[1] for r in rows[1:]] == ["truth", "noisy", "duel:rspso_striker", "noisy", "truth"]
+    assert [r.rsplit(",", 1)[1] for r in rows[1:]] == ["truth", "noisy", "duel:rspso_striker", "truth", "noisy"]
     assert (tmp_path / "parts" / "validation.csv").read_text().splitlines()[0] == "episode,save_rate,truth,noisy,duels"
     whole = LearnedKeeper.load(tmp_path / "whole" / "checkpoint" / "keeper_learned.npz")
     parts = LearnedKeeper.load(tmp_path / "parts" / "checkpoint" / "keeper_learned.npz")

@@ -100,7 +100,8 @@ class LearnedKeeperConfig(StrictModel):
 
 class LearnedKeeperTrainConfig(EnvPresetModel):
     """``robosoccer train keeper_learned`` (configs/keeper_learned.yaml): training shot ``i`` is shot ``i``
-    of the ``shot_seed`` list, played with perception ``perceptions[i % len(perceptions)]``; validation
+    of the ``shot_seed`` list (unless ``duel_every`` makes it a duel), the perceptions taking turns over
+    the drills; validation
     plays the ``validation_shot_seed`` list under each perception and the checkpoint with the best mean
     on-target save rate becomes the policy."""
 

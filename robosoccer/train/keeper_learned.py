@@ -3,11 +3,13 @@
 The run directory is the training loop's (robosoccer.train.loop): ``episodes.csv`` (one row per
 training shot, with the perception it was played with), ``checkpoint/``, ``validation.csv`` (the mean
 on-target save rate over the perceptions and each one's), ``keeper_learned.npz`` and its card (the
-checkpoint with the best validation), ``learning_curve.png``. Training shot ``i`` is shot ``i`` of the
-``shot_seed`` list, played with ``perceptions[i % len(perceptions)]`` and env seed
-``episode_seed(seed, i)``; validation shot ``j`` of the ``validation_shot_seed`` list plays under every
-perception with env seed ``episode_seed(validation_shot_seed, j)``. Both lists are the run's own, apart
-from fossel2010's training, validation and evaluation lists.
+checkpoint with the best validation), ``learning_curve.png``. Training episode ``i`` is a duel when
+``duel_every`` says so (against ``duel_strikers`` in turn), else shot ``i`` of the ``shot_seed`` list,
+played with the perceptions in turn over the drills (``perceptions[d % len(perceptions)]``, ``d`` the
+drills before it), env seed ``episode_seed(seed, i)`` either way; validation shot ``j`` of the
+``validation_shot_seed`` list plays under every perception with env seed
+``episode_seed(validation_shot_seed, j)``, validation duel ``j`` has seed ``validation_duel_seed + j``.
+The lists and seeds are the run's own, apart from fossel2010's and the duels report's.
 """
 
 from __future__ import annotations
@@ -123,7 +125,8 @@ class LearnedKeeperCourse(Course):
                 "perception": f"duel:{striker}",
                 **self.learner.diagnostics(),
             }
-        mode = c.perceptions[index % len(c.perceptions)]
+        drills_before = index - (index + 1) // c.duel_every if c.duel_every else index  # duels take no turn
+        mode = c.perceptions[drills_before % len(c.perceptions)]
         shot = draw_shot(shot_rng(c.shot_seed, index), c.env.shots)
         result: ShotResult = self.learner.act(env.envs[mode], Episode(index, c.seed, shot))
         self.record.goals += result.conceded
