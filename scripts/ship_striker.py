@@ -1,7 +1,8 @@
-"""Copy a self-play run's newest striker checkpoint into policies/striker_q.npz, with a card that says
-where it came from and how it did in the run's final evaluation.
+"""Copy a self-play run's final striker (its best on validation, or else its newest checkpoint) into
+policies/striker_q.npz, with a card that says where it came from and how it did in the run's final
+evaluation.
 
-    python scripts/ship_striker.py --run runs/selfplay_full
+    python scripts/ship_striker.py --run runs/selfplay
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ def main(argv: list[str] | None = None) -> int:
     run = Path(args.run)
     state = json.loads((run / "state.json").read_text())
     strikers = [m for m in state["league"]["members"] if m["role"] == "striker" and m["kind"] == "checkpoint"]
-    member = strikers[-1]
+    best = state.get("best", {}).get("striker")  # keep-the-best's final striker, else the newest
+    member = next((m for m in strikers if m["id"] == best), strikers[-1])
     evaluation = json.loads((run / "final_evaluation.json").read_text())
     QStriker.load(run / member["file"])  # refuse a damaged file before shipping it
     target = POLICY_DIR / "striker_q.npz"
