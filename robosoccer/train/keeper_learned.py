@@ -107,24 +107,29 @@ class LearnedKeeperCourse(Course):
         return self.config.duel_strikers[(index // every) % len(self.config.duel_strikers)]
 
     def play(self, env: PerceptionEnvs, index: int) -> tuple[ShotResult | DuelResult, dict[str, Any]]:
-        c = self.config
         striker = self.duel_striker(index)
-        if striker is not None:
-            assert env.duel is not None
-            duel = self.learner.duel(env.duel, env.striker(striker), episode_seed(c.seed, index))
-            conceded = duel.outcome == GOAL
-            self.record.goals += conceded
-            return duel, {
-                "episode": index + 1,
-                "outcome": duel.outcome,
-                "reward": duel.rewards[KEEPER],
-                "conceded": int(conceded),
-                "goals_so_far": self.record.goals,
-                "time_s": round(duel.cycles / c.duel_env.control_hz, 4),
-                "keeper_fallen": duel.keeper_fallen,
-                "perception": f"duel:{striker}",
-                **self.learner.diagnostics(),
-            }
+        return self._play_drill(env, index) if striker is None else self._play_duel(env, index, striker)
+
+    def _play_duel(self, env: PerceptionEnvs, index: int, striker: str) -> tuple[DuelResult, dict[str, Any]]:
+        c = self.config
+        assert env.duel is not None
+        duel = self.learner.duel(env.duel, env.striker(striker), episode_seed(c.seed, index))
+        conceded = duel.outcome == GOAL
+        self.record.goals += conceded
+        return duel, {
+            "episode": index + 1,
+            "outcome": duel.outcome,
+            "reward": duel.rewards[KEEPER],
+            "conceded": int(conceded),
+            "goals_so_far": self.record.goals,
+            "time_s": round(duel.cycles / c.duel_env.control_hz, 4),
+            "keeper_fallen": duel.keeper_fallen,
+            "perception": f"duel:{striker}",
+            **self.learner.diagnostics(),
+        }
+
+    def _play_drill(self, env: PerceptionEnvs, index: int) -> tuple[ShotResult, dict[str, Any]]:
+        c = self.config
         drills_before = index - (index + 1) // c.duel_every if c.duel_every else index  # duels take no turn
         mode = c.perceptions[drills_before % len(c.perceptions)]
         shot = draw_shot(shot_rng(c.shot_seed, index), c.env.shots)
