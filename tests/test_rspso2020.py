@@ -124,6 +124,20 @@ def test_reports_name_the_commits_their_invocations_ran_at(tmp_path):
     assert made_at([{"commit": "abc1234"}, {"commit": "def5678"}, {}]) == "commits abc1234, def5678, not recorded"
 
 
+def test_an_experiment_without_its_jobs_on_disk_forgets_the_invocations_that_played_them(tmp_path):
+    from robosoccer.config import DuelsConfig
+    from robosoccer.train.runs import claim_experiment_dir, record_timing
+
+    config = DuelsConfig(duels=1)
+    record_timing(tmp_path, {"workers": 1, "duels": 2, "wall_s": 1.0})  # as in a fresh clone of a report
+    claim_experiment_dir(tmp_path, config, workers=1)
+    assert not (tmp_path / "timing.json").exists()  # this run plays every job: only its own time counts
+    record_timing(tmp_path, {"workers": 1, "duels": 2, "wall_s": 1.0})
+    (tmp_path / "duels").mkdir()  # a job's results: a rerun resumes, and the first invocation stays
+    claim_experiment_dir(tmp_path, config, workers=1)
+    assert len(record_timing(tmp_path, None)) == 1
+
+
 @pytest.mark.slow
 def test_the_duels_experiment_tables_every_pairing_and_resumes(tmp_path, monkeypatch):
     import json

@@ -68,7 +68,9 @@ def one_run_at_a_time(run: Callable) -> Callable:
 
 def claim_experiment_dir(out: str | Path, config, workers: int) -> Path:
     """Make ``out`` the experiment's directory: refused if it holds a run of another config (its
-    ``config.yaml`` differs), else the config is written there. Checks ``workers`` too."""
+    ``config.yaml`` differs), else the config is written there. Checks ``workers`` too. A directory
+    without job results (its jobs' subdirectories: a fresh clone, or results deleted) starts afresh, so
+    a ``timing.json`` left there is dropped: its invocations played jobs that are not there."""
     if workers < 1:
         raise ValueError(f"workers must be at least 1, got {workers}")
     out = Path(out)
@@ -77,6 +79,8 @@ def claim_experiment_dir(out: str | Path, config, workers: int) -> Path:
     text = yaml.safe_dump(config.model_dump(mode="json"), sort_keys=False)
     if config_path.exists() and config_path.read_text() != text and not _same_config(config_path, config):
         raise RunDirError(f"{out} holds an experiment with another config: pick a new --out directory or delete it")
+    if not any(path.is_dir() for path in out.iterdir()):
+        (out / "timing.json").unlink(missing_ok=True)
     write_atomically(config_path, text.encode())
     return out
 
