@@ -209,3 +209,22 @@ def test_a_killed_run_loses_only_the_shots_since_its_checkpoint_and_resumes_to_t
     assert main(["train", "keeper", "--config", str(config), "--out", str(run), "--no-progress"]) == 0
     assert (run / "episodes.csv").read_text() == (whole / "episodes.csv").read_text()
     assert (run / "keeper_q.npz").read_bytes() == (whole / "keeper_q.npz").read_bytes()
+
+
+def test_an_interrupted_training_stops_the_experiment_before_its_evaluations(monkeypatch):
+    from robosoccer.train import fossel2010
+    from robosoccer.train.fossel2010 import Job, run_jobs
+    from robosoccer.train.keeper import TrainSummary
+
+    def interrupted(config, run_dir, progress=True, on_episode=None):
+        return TrainSummary(3, 1, None, None, None, True)  # Ctrl-C came after 3 shots
+
+    evaluated = []
+    monkeypatch.setattr("robosoccer.train.keeper.train_keeper", interrupted)
+    monkeypatch.setattr(fossel2010, "_evaluate", lambda payload: evaluated.append(payload))
+    monkeypatch.setattr(fossel2010, "_done", lambda job: False)
+    training = Job("train", "b_truth_keeper_q", {"config": {}, "dir": "unused"})
+    monkeypatch.setattr(fossel2010, "validate", lambda model, data, name: object())
+    with pytest.raises(KeyboardInterrupt):
+        run_jobs([training], {"": [], training.name: [Job("evaluate", "e", {"agent": "keeper_q"})]}, 1, False)
+    assert evaluated == []  # the half-trained keeper was not evaluated

@@ -155,7 +155,10 @@ def run_job(job: Job) -> str:
         from robosoccer.train.keeper import train_keeper
 
         config = validate(KeeperTrainConfig, job.payload["config"], job.name)
-        train_keeper(config, job.payload["dir"], progress=False)
+        if train_keeper(config, job.payload["dir"], progress=False).interrupted:
+            # Ctrl-C stopped the training at a checkpoint: stop the experiment too, or the evaluations
+            # waiting for this training would play a half-trained keeper and count as done
+            raise KeyboardInterrupt
         return job.name
     _evaluate(job.payload)
     return job.name
