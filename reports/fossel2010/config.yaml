@@ -13,8 +13,8 @@ perceptions:
 max_cycles: 240
 env:
   action_mode: skill
-  kick_controller: scripted
-  learned_kick: kick_q
+  kick_controller: learned
+  learned_kick: kick_ps
   shooter: launcher
   reward_profile: fossel2010
   perception:
