@@ -37,10 +37,6 @@ COPIED = (
 )
 
 
-def won_by(role: str, goals: int, duels: int) -> int:
-    return goals if role == "striker" else duels - goals
-
-
 def checks(result: dict, state: dict) -> list[str]:
     """The issue's checks, each a line saying met or not and why."""
     lines = []

@@ -228,3 +228,23 @@ def test_an_interrupted_training_stops_the_experiment_before_its_evaluations(mon
     with pytest.raises(KeyboardInterrupt):
         run_jobs([training], {"": [], training.name: [Job("evaluate", "e", {"agent": "keeper_q"})]}, 1, False)
     assert evaluated == []  # the half-trained keeper was not evaluated
+
+
+def test_an_interrupted_kick_run_stops_the_claes2009_experiment_before_the_next_run(monkeypatch, tmp_path):
+    from robosoccer.train import claes2009
+    from robosoccer.train.claes2009 import RunJob, run_jobs
+    from robosoccer.train.kick import KickTrainSummary
+
+    started = []
+
+    def interrupted(config, run_dir, progress=True, on_episode=None):
+        started.append(run_dir)
+        return KickTrainSummary(3, 0, 0, None, None, None, True)  # Ctrl-C came after 3 episodes
+
+    monkeypatch.setattr("robosoccer.train.kick.train_kick", interrupted)
+    monkeypatch.setattr(claes2009, "validate", lambda model, data, name: object())
+    cell = claes2009.cells(claes2009.Claes2009Config())[0]
+    jobs = [RunJob(cell, run, tmp_path / f"run_{run}", {"episodes": 400}) for run in (0, 1)]
+    with pytest.raises(KeyboardInterrupt):
+        run_jobs(jobs, 1, False)
+    assert started == [tmp_path / "run_0"]  # the experiment stopped with its first run

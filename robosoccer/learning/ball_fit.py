@@ -1,11 +1,12 @@
 """A keeper's own fit of the ball's path over its recent sightings: no physics here, the inputs are numbers.
 
 The env's estimate (``perception.keeper_view``) draws the path through two sightings a baseline apart,
-so with ``noisy`` perception (a few cm plus 5% of the range) its impact point is off by 0.16 m (median)
-half a second into a shot. A ball on carpet rolls straight, so every sighting since the kick lies on one
-line: a total least-squares line through the last ``window_s`` of sightings gives the direction, and a
-straight-line fit of the distance along it against time over the last ``speed_window_s`` gives the speed
-(a ball counts as moving only if that speed stands clear of the fit's own standard error).
+so with ``noisy`` perception (a few cm plus 5% of the range) its impact point is off by 0.15 m (median)
+half a second into a shot (``scripts/ball_fit_probe.py``). A ball on carpet rolls straight, so every
+sighting since the kick lies on one line: a total least-squares line through the last ``window_s`` of
+sightings gives the direction, and a straight-line fit of the distance along it against time over the
+last ``speed_window_s`` gives the speed (a ball counts as moving only if that speed stands clear of the
+fit's own standard error).
 Sightings of the ball lying still before a kick lie on that line too (where it starts), so they do not
 bend it. Sums are exactly rounded (``math.fsum``) and the direction is closed-form, so the fit is the same
 on every CPU.

@@ -37,7 +37,7 @@ from robosoccer.learning.replications import mean_interval
 from robosoccer.train.drill import episode_seed
 from robosoccer.train.plots import moving_average
 from robosoccer.train.pool import WorkerPool
-from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
+from robosoccer.train.runs import claim_experiment_dir, finished, one_run_at_a_time, record_timing
 
 
 @dataclass(frozen=True)
@@ -106,7 +106,7 @@ def run_job(job: RunJob) -> str:
     """One run in this process (the worker's entry point)."""
     from robosoccer.train.kick import train_kick
 
-    train_kick(validate(KickTrainConfig, job.config, job.cell.name), job.directory, progress=False)
+    finished(train_kick(validate(KickTrainConfig, job.config, job.cell.name), job.directory, progress=False))
     return f"{job.cell.name}/run_{job.run}"
 
 

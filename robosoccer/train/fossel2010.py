@@ -30,7 +30,7 @@ import numpy as np
 from robosoccer.config import Fossel2010Config, KeeperTrainConfig, validate
 from robosoccer.files import write_atomically
 from robosoccer.train.pool import WorkerPool
-from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
+from robosoccer.train.runs import claim_experiment_dir, finished, one_run_at_a_time, record_timing
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
@@ -155,10 +155,7 @@ def run_job(job: Job) -> str:
         from robosoccer.train.keeper import train_keeper
 
         config = validate(KeeperTrainConfig, job.payload["config"], job.name)
-        if train_keeper(config, job.payload["dir"], progress=False).interrupted:
-            # Ctrl-C stopped the training at a checkpoint: stop the experiment too, or the evaluations
-            # waiting for this training would play a half-trained keeper and count as done
-            raise KeyboardInterrupt
+        finished(train_keeper(config, job.payload["dir"], progress=False))
         return job.name
     _evaluate(job.payload)
     return job.name

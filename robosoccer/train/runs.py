@@ -129,6 +129,15 @@ def record_timing(out: Path, entry: dict[str, Any] | None) -> list[dict[str, Any
     return timings
 
 
+def finished(summary: Any) -> Any:
+    """For an experiment's job that is a training run: the run's summary, or a KeyboardInterrupt when
+    Ctrl-C stopped it at a checkpoint, so the experiment stops too and nothing after the job (its
+    evaluations, the report) takes the half-done training for a finished one."""
+    if summary.interrupted:
+        raise KeyboardInterrupt
+    return summary
+
+
 def read_rows(csv_path: Path, keep: int) -> list[dict[str, str]]:
     """The first ``keep`` rows of a run's CSV (those before its last checkpoint)."""
     if not csv_path.exists():
