@@ -23,7 +23,7 @@ striker:
     selection: epsilon_greedy
     epsilon: 0.2
 keeper:
-  learner: keeper_q      # or keeper_dqn (torch)
+  learner: keeper_q      # or keeper_dqn (torch), or keeper_learned (needs env.reward_profile: sparse)
   init: shipped          # start from policies/keeper_q.npz (trained on launched shots); null: untrained
   q:
     alpha: 0.1           # fine-tuning: a fifth of the step the shipped table was trained with

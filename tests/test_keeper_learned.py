@@ -120,6 +120,31 @@ def test_a_learning_keeper_waits_while_its_state_holds_and_learns_every_decision
     assert keeper.episodes == 1
 
 
+def test_a_frozen_copys_recorded_shots_teach_the_learner_what_playing_them_would_have():
+    settings = LearnedKeeperConfig(epsilon_start=0.3, epsilon_end=0.3)
+    shots = [
+        ([info(offset=0.3, ahead=1.5), info(offset=0.3, ahead=0.4)], -1.0),
+        ([info(offset=-0.1, ahead=1.2), info(offset=-0.5, ahead=0.3)], 1.0),
+    ]
+
+    def play(keeper, seed, sightings, reward):
+        keeper.reset(np.random.default_rng(seed))
+        for sighting in sightings:
+            keeper.act(None, sighting)
+        keeper.end_episode(reward)
+
+    in_place, learner, frozen = (LearnedKeeper(settings, learning=True) for _ in range(3))
+    frozen.recorded = []
+    for seed, (sightings, reward) in enumerate(shots):
+        play(in_place, seed, sightings, reward)
+        play(frozen, seed, sightings, reward)
+    assert frozen.episodes == 0 and not frozen.table.visits.any()  # it only recorded
+    learner.apply_recorded(pickle.loads(pickle.dumps(frozen.recorded)))  # as a worker hands them back
+    assert np.array_equal(learner.table.q, in_place.table.q) and in_place.table.visits.any()
+    assert np.array_equal(learner.table.visits, in_place.table.visits)
+    assert learner.episodes == in_place.episodes == 2
+
+
 def test_an_optimistic_learner_waits_on_ties_and_played_takes_only_skills_it_tried():
     keeper = LearnedKeeper(LearnedKeeperConfig(epsilon_start=0.0, epsilon_end=0.0, initial_q=1.0), learning=True)
     keeper.reset(np.random.default_rng(0))

@@ -332,3 +332,19 @@ def test_a_torch_keeper_learns_in_self_play_with_the_same_league_on_one_and_two_
     assert (tmp_path / "one" / "league" / "keeper-1.safetensors").read_bytes() != (
         tmp_path / "one" / "league" / "keeper-0.safetensors"
     ).read_bytes()  # it learnt something
+
+
+@pytest.mark.slow
+def test_keeper_learned_learns_in_self_play_on_the_sparse_reward_only(tmp_path, capsys):
+    from robosoccer.cli import main
+
+    learned = ("--set", "keeper.learner=keeper_learned", "--set", "env.reward_profile=sparse", "--set", "phases=2")
+    selfplay(tmp_path / "run", *learned)
+    league = tmp_path / "run" / "league"
+    assert (league / "keeper-1.npz").read_bytes() != (league / "keeper-0.npz").read_bytes()  # it learnt something
+    card = json.loads((league / "keeper-1.json").read_text())
+    assert card["policy"] == "keeper_learned" and card["episodes"] > 0
+    code = main(
+        ["selfplay", "--config", str(SMALL), "--out", str(tmp_path / "b"), "--set", "keeper.learner=keeper_learned"]
+    )
+    assert code == 2 and "set env.reward_profile: sparse" in capsys.readouterr().err

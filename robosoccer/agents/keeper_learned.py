@@ -22,6 +22,10 @@ random moment before the keeper acts on its own, so waiting gets tried early in 
 early dive looks better (else a blind dive at the kick, worth its mean over all shots, would shut out
 the later states whose values make waiting worthwhile). Played (not learning), it is greedy over the skills it has
 tried in that state, stand_still always among them.
+
+``recorded`` (a list) makes a learning keeper keep each shot's decisions and outcome instead of
+learning from them: self-play's workers play a frozen copy and the learner applies them in duel order
+(``apply_recorded``), as keeper_q and keeper_dqn do.
 """
 
 from __future__ import annotations
@@ -62,6 +66,7 @@ class LearnedKeeper:
         self.rng = np.random.default_rng(0)
         self.card: dict[str, Any] = {}
         self._episode: list[tuple[tuple[int, ...], int, np.ndarray]] = []
+        self.recorded: list[tuple[list, float]] | None = None
         self._held: tuple[int, ...] | None = None
         self._last: dict[str, Any] = {}
         self._wait_until_s = 0.0
@@ -117,7 +122,10 @@ class LearnedKeeper:
 
     def end_episode(self, reward: float) -> None:
         """Learn from the shot: its decisions updated backwards, the last one with the reward."""
-        if self.learning:
+        if self.learning and self.recorded is not None:
+            decisions = [(list(state), action, mask.tolist()) for state, action, mask in self._episode]
+            self.recorded.append((decisions, reward))
+        elif self.learning:
             following: tuple[tuple[int, ...], np.ndarray] | None = None
             for state, action, mask in reversed(self._episode):
                 if following is None:
@@ -128,6 +136,14 @@ class LearnedKeeper:
             self.episodes += 1
         self._episode = []
         self._held = None
+
+    def apply_recorded(self, episodes: list) -> None:
+        """Learn from shots a frozen copy recorded, in the order given, as if they had been played here."""
+        for decisions, reward in episodes:
+            self._episode = [
+                (tuple(map(int, state)), int(action), np.asarray(mask, bool)) for state, action, mask in decisions
+            ]
+            self.end_episode(float(reward))
 
     # --- files ---------------------------------------------------------------------------------------
     def save(self, path: str | Path, **card: Any) -> None:

@@ -9,6 +9,7 @@ from pydantic import Field, model_validator
 from robosoccer.config.base import StrictModel
 from robosoccer.config.env import PenaltyEnvConfig
 from robosoccer.config.keeper import DQNConfig, QLearnerConfig
+from robosoccer.config.keeper_learned import LearnedKeeperConfig
 from robosoccer.config.presets import SkillDuelModel
 
 
@@ -51,7 +52,7 @@ class SelfPlayStrikerConfig(StrictModel):
 
 
 class SelfPlayKeeperConfig(StrictModel):
-    learner: Literal["keeper_q", "keeper_dqn"] = "keeper_q"
+    learner: Literal["keeper_q", "keeper_dqn", "keeper_learned"] = "keeper_q"
     init: str | None = Field(
         None,
         description="a policy file of the learner's kind to start from, or 'shipped' "
@@ -59,6 +60,9 @@ class SelfPlayKeeperConfig(StrictModel):
     )
     q: QLearnerConfig = QLearnerConfig()
     dqn: DQNConfig = DQNConfig()
+    learned: LearnedKeeperConfig = Field(
+        LearnedKeeperConfig(), description="keeper_learned's settings when it starts untrained (a file keeps its own)"
+    )
 
 
 class SelfPlayConfig(SkillDuelModel):
@@ -117,4 +121,9 @@ class SelfPlayConfig(SkillDuelModel):
     def _duels(self) -> SelfPlayConfig:
         if self.duels_per_phase % self.batch_duels:
             raise ValueError(f"batch_duels ({self.batch_duels}) must divide duels_per_phase ({self.duels_per_phase})")
+        if self.keeper.learner == "keeper_learned" and self.env.reward_profile != "sparse":
+            raise ValueError(
+                "keeper.learner keeper_learned learns from the sparse reward (+1 kept out, -1 goal): "
+                f"set env.reward_profile: sparse, not {self.env.reward_profile!r}"
+            )
         return self

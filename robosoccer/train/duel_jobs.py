@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
+from robosoccer.agents.keeper_learned import LearnedKeeper
 from robosoccer.agents.keeper_q import QKeeper
 from robosoccer.agents.registry import make_policy
 from robosoccer.agents.striker_q import QStriker
@@ -27,12 +28,13 @@ from robosoccer.match import play_duel
 from robosoccer.rules.referee import GOAL
 from robosoccer.sim.scene import KEEPER, STRIKER
 
-LEARNERS: dict[str, type[QStriker] | type[QKeeper] | type[DQNKeeper]] = {
+LEARNERS: dict[str, type[QStriker] | type[QKeeper] | type[DQNKeeper] | type[LearnedKeeper]] = {
     "striker_q": QStriker,
     "keeper_q": QKeeper,
     "keeper_dqn": DQNKeeper,
+    "keeper_learned": LearnedKeeper,
 }
-SUFFIX = {"striker_q": ".npz", "keeper_q": ".npz", "keeper_dqn": ".safetensors"}
+SUFFIX = {"striker_q": ".npz", "keeper_q": ".npz", "keeper_dqn": ".safetensors", "keeper_learned": ".npz"}
 AGENT = {"striker": STRIKER, "keeper": KEEPER}
 
 _ENVS: dict[str, PenaltyEnv] = {}  # this process's envs, by config
@@ -71,7 +73,7 @@ def _load_learner(spec: dict[str, Any]):
     if spec.get("learning"):
         policy.learning = True
         policy.recorded = []
-        if "episodes" in spec:  # the DQN's exploration decays with the episodes it has learnt from
+        if "episodes" in spec:  # a DQN's or keeper_learned's exploration decays with the episodes it has learnt from
             policy.episodes = int(spec["episodes"])
     return policy
 

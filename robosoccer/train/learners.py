@@ -113,6 +113,16 @@ class LearnedKeeperLearner:
         self.name = agent.name
         self._epsilon: float | None = None
 
+    @classmethod
+    def load(cls, path: Path, state: Path | None = None) -> LearnedKeeperLearner:
+        return cls(_learning(LearnedKeeper.load(path)))
+
+    def update(self, recorded: list[Any]) -> None:
+        self.agent.apply_recorded(recorded)
+
+    def spec_extra(self) -> dict[str, Any]:
+        return {"episodes": self.agent.episodes}  # a frozen copy's epsilon falls with them
+
     def act(self, env: PenaltyEnv, episode: Episode, learn: bool = True) -> ShotResult:
         learning, self.agent.learning = self.agent.learning, learn
         if learn:
@@ -133,7 +143,7 @@ class LearnedKeeperLearner:
             self.agent.learning = learning
 
     def save(self, path: Path, state: Path | None = None, **card: Any) -> None:
-        self.agent.save(path, **card)
+        self.agent.save(path, **{"episodes": self.agent.episodes, **card})  # loading restores its epsilon
 
     def restore(self, path: Path, state: Path) -> None:
         saved = LearnedKeeper.load(path)
@@ -195,19 +205,21 @@ class QStrikerLearner:
         return {}
 
 
-BATCH_LEARNERS: dict[str, type[QStrikerLearner] | type[QKeeperLearner] | type[DQNKeeperLearner]] = {
+BatchLearnerType = type[QStrikerLearner] | type[QKeeperLearner] | type[DQNKeeperLearner] | type[LearnedKeeperLearner]
+BATCH_LEARNERS: dict[str, BatchLearnerType] = {
     "striker_q": QStrikerLearner,
     "keeper_q": QKeeperLearner,
     "keeper_dqn": DQNKeeperLearner,
+    "keeper_learned": LearnedKeeperLearner,
 }  # self-play's learners, by kind (duel_jobs.LEARNERS); each has load(path, state) for its files
 
 
-def batch_learner(kind: str, agent: Any) -> QStrikerLearner | QKeeperLearner | DQNKeeperLearner:
+def batch_learner(kind: str, agent: Any) -> QStrikerLearner | QKeeperLearner | DQNKeeperLearner | LearnedKeeperLearner:
     """Self-play's adapter around a new learning ``agent`` of ``kind``."""
     return BATCH_LEARNERS[kind](_learning(agent))
 
 
-AgentT = TypeVar("AgentT", QStriker, QKeeper, DQNKeeper)
+AgentT = TypeVar("AgentT", QStriker, QKeeper, DQNKeeper, LearnedKeeper)
 
 
 def _learning(agent: AgentT) -> AgentT:

@@ -41,6 +41,7 @@ from typing import Any
 import numpy as np
 
 from robosoccer.agents.keeper_dqn import DQNKeeper
+from robosoccer.agents.keeper_learned import LearnedKeeper
 from robosoccer.agents.keeper_q import QKeeper
 from robosoccer.agents.registry import POLICIES
 from robosoccer.agents.striker_q import QStriker
@@ -82,11 +83,13 @@ def _duel_seed(config: SelfPlayConfig, phase: int, batch: int, duel: int) -> int
 
 def _new_learner(config: SelfPlayConfig, role: str) -> BatchLearner:
     kind = learner_kind(config, role)
-    agent: QStriker | QKeeper | DQNKeeper
+    agent: QStriker | QKeeper | DQNKeeper | LearnedKeeper
     if role == "striker":
         agent, init = QStriker(config.striker.q, learning=True), config.striker.init
     elif kind == "keeper_q":
         agent, init = QKeeper(config.keeper.q, learning=True), config.keeper.init
+    elif kind == "keeper_learned":
+        agent, init = LearnedKeeper(config.keeper.learned, learning=True), config.keeper.init
     else:
         agent, init = DQNKeeper(config.keeper.dqn, learning=True, seed=config.seed), config.keeper.init
     if init is None:
