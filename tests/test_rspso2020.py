@@ -124,6 +124,30 @@ def test_reports_name_the_commits_their_invocations_ran_at(tmp_path):
     assert made_at([{"commit": "abc1234"}, {"commit": "def5678"}, {}]) == "commits abc1234, def5678, not recorded"
 
 
+def test_a_commit_has_changes_when_code_differs_not_when_a_report_or_a_run_does(tmp_path, monkeypatch):
+    import subprocess
+
+    from robosoccer.train.runs import source_commit
+
+    def git(*args):
+        subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=tmp_path, check=True)
+
+    for name in ("code.py", "reports/r/report.md", "runs/r/progress.json"):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text("0")
+    git("init", "-q")
+    git("add", ".")
+    git("commit", "-q", "-m", "start")
+    monkeypatch.chdir(tmp_path)
+    clean = source_commit()
+    assert len(clean) == 7
+    (tmp_path / "reports/r/report.md").write_text("1")
+    (tmp_path / "runs/r/progress.json").write_text("1")
+    assert source_commit() == clean  # a running training's checkpoint does not taint another report's stamp
+    (tmp_path / "code.py").write_text("1")
+    assert source_commit() == clean + "+changes"
+
+
 def test_an_experiment_without_its_jobs_on_disk_forgets_the_invocations_that_played_them(tmp_path):
     from robosoccer.config import DuelsConfig
     from robosoccer.train.runs import claim_experiment_dir, record_timing

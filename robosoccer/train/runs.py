@@ -96,13 +96,14 @@ def _same_config(path: Path, config) -> bool:
 
 def source_commit() -> str:
     """The git commit of the clone around the working directory, ``+changes`` when tracked files outside
-    reports/ differ from it, or ``no git`` (an installed package run elsewhere)."""
+    reports/ and runs/ (what experiments and trainings write, not code) differ from it, or ``no git``
+    (an installed package run elsewhere)."""
     try:
         head = subprocess.run(
             ["git", "rev-parse", "--short=7", "HEAD"], capture_output=True, text=True, check=True
         ).stdout.strip()
         dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!reports"],
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!reports", ":!runs"],
             capture_output=True,
             text=True,
             check=True,
