@@ -148,6 +148,28 @@ def test_a_commit_has_changes_when_code_differs_not_when_a_report_or_a_run_does(
     assert source_commit() == clean + "+changes"
 
 
+def test_an_experiment_is_stamped_with_the_commit_it_started_at(tmp_path, monkeypatch):
+    import subprocess
+
+    from robosoccer.config import DuelsConfig
+    from robosoccer.train.runs import claim_experiment_dir, record_timing, source_commit
+
+    def git(*args):
+        subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=tmp_path, check=True)
+
+    (tmp_path / "code.py").write_text("0")
+    git("init", "-q")
+    git("add", ".")
+    git("commit", "-q", "-m", "start")
+    monkeypatch.chdir(tmp_path)
+    started = source_commit()
+    out = claim_experiment_dir(tmp_path / "reports" / "x", DuelsConfig(duels=1), workers=1)
+    (tmp_path / "code.py").write_text("1")
+    git("commit", "-q", "-am", "committed while the experiment ran")
+    assert source_commit() != started
+    assert record_timing(out, {"workers": 1, "wall_s": 1.0})[-1]["commit"] == started
+
+
 def test_an_experiment_without_its_jobs_on_disk_forgets_the_invocations_that_played_them(tmp_path):
     from robosoccer.config import DuelsConfig
     from robosoccer.train.runs import claim_experiment_dir, record_timing

@@ -66,6 +66,9 @@ def one_run_at_a_time(run: Callable) -> Callable:
     return locked
 
 
+_STARTED_AT: dict[Path, str] = {}  # each claimed experiment directory's commit when this process claimed it
+
+
 def claim_experiment_dir(out: str | Path, config, workers: int) -> Path:
     """Make ``out`` the experiment's directory: refused if it holds a run of another config (its
     ``config.yaml`` differs), else the config is written there. Checks ``workers`` too. A directory
@@ -82,6 +85,7 @@ def claim_experiment_dir(out: str | Path, config, workers: int) -> Path:
     if not any(path.is_dir() for path in out.iterdir()):
         (out / "timing.json").unlink(missing_ok=True)
     write_atomically(config_path, text.encode())
+    _STARTED_AT[out.resolve()] = source_commit()  # the code this process loaded, whatever is committed later
     return out
 
 
@@ -121,11 +125,11 @@ def made_at(timings: list[dict[str, Any]]) -> str:
 
 def record_timing(out: Path, entry: dict[str, Any] | None) -> list[dict[str, Any]]:
     """Every invocation's wall time and commit (``timing.json``), with ``entry`` added when this one ran
-    anything."""
+    anything. The commit is the one the invocation started at (``claim_experiment_dir``)."""
     path = out / "timing.json"
     timings = json.loads(path.read_text()) if path.exists() else []
     if entry is not None:
-        timings.append({**entry, "commit": source_commit()})
+        timings.append({**entry, "commit": _STARTED_AT.get(Path(out).resolve()) or source_commit()})
         write_atomically(path, (json.dumps(timings, indent=2) + "\n").encode())
     return timings
 
