@@ -1,12 +1,12 @@
-episodes: 2400
+episodes: 6000
 seed: 2520
 shot_seed: 2521
 perceptions:
 - truth
 - noisy
 checkpoint_every: 50
-validation_shots: 50
-validation_every: 200
+validation_shots: 100
+validation_every: 400
 validation_shot_seed: 2522
 max_cycles: 240
 env:
@@ -103,12 +103,12 @@ learner:
   - dive_left
   - dive_right
   - stand_up
-  min_alpha: 0.1
+  min_alpha: 0.03
   explore_wait_share: 0.5
   explore_wait_max_s: 1.5
   epsilon_start: 0.05
   epsilon_end: 0.01
-  epsilon_decay_episodes: 1200
+  epsilon_decay_episodes: 3000
   state:
     impact_edges_m:
     - 0.1
