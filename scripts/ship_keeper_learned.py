@@ -4,7 +4,9 @@ of that very file (fossel2010's evaluation shots: save rates, intervals, McNemar
     python scripts/ship_keeper_learned.py --run runs/keeper_learned --evaluation reports/keeper_eval
 
 Refuses (exit status 1) when the evaluation did not play this file, or when the keeper does not save
-more on-target shots than keeper_rules at p < 0.05 under each of ``--must-beat`` (truth and noisy).
+more on-target shots than keeper_rules at p < 0.05 under each of ``--must-beat`` (default truth and
+noisy; ``--must-beat`` with no perception ships it whatever the comparison, as the best learned keeper
+rather than one that beats the rules). The card says under which perceptions it beat them.
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--run", type=Path, default=REPO / "runs" / NAME)
     parser.add_argument("--evaluation", type=Path, default=REPO / "reports" / "keeper_eval")
-    parser.add_argument("--must-beat", nargs="+", default=["truth", "noisy"])
+    parser.add_argument("--must-beat", nargs="*", default=["truth", "noisy"])
     args = parser.parse_args()
     weights = args.run / f"{NAME}.npz"
     config = yaml.safe_load((args.evaluation / "config.yaml").read_text())
@@ -47,14 +49,15 @@ def main() -> int:
             "baseline_save_rate": rules["save_rate"],
             "baseline_ci95": rules["ci95"],
         }
-    failed = [
-        p
-        for p in args.must_beat
-        if not (
-            evaluation[p]["save_rate"] > evaluation[p]["baseline_save_rate"]
-            and evaluation[p]["vs_baseline"]["mcnemar_p"] < 0.05
-        )
-    ]
+    beats = {
+        p: e["save_rate"] > e["baseline_save_rate"] and e["vs_baseline"]["mcnemar_p"] < 0.05
+        for p, e in evaluation.items()
+    }
+    unknown = sorted(set(args.must_beat) - set(beats))
+    if unknown:
+        print(f"--must-beat {', '.join(unknown)}: the evaluation has {', '.join(beats)}", file=sys.stderr)
+        return 1
+    failed = [p for p in args.must_beat if not beats[p]]
     if failed:
         print(
             f"not shipped: it does not beat {results['baseline']} at p < 0.05 under {', '.join(failed)}",
@@ -74,6 +77,7 @@ def main() -> int:
             "shot_seed": results["seeds"]["eval_shots"],
             "env_seed": results["seeds"]["eval_envs"],
             "by_perception": evaluation,
+            "beats_baseline": beats,
         },
     )
     for perception, entry in evaluation.items():
