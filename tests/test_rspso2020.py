@@ -184,6 +184,33 @@ def test_an_experiment_without_its_jobs_on_disk_forgets_the_invocations_that_pla
     assert len(record_timing(tmp_path, None)) == 1
 
 
+def test_the_duels_report_pairs_each_keeper_with_the_first_on_the_same_seeds():
+    from robosoccer.config import DuelsConfig
+    from robosoccer.train.duels import summarise
+    from robosoccer.train.duels_report import markdown
+    from robosoccer.train.stats import mcnemar_exact_p
+
+    config = DuelsConfig(strikers=["striker_scripted"], keepers=["keeper_rules", "keeper_q"], duels=4)
+
+    def match(outcomes):
+        return [{"seed": i, "outcome": o, "decided_at_s": 2.0, "kick": "learned"} for i, o in enumerate(outcomes)]
+
+    matches = {
+        ("striker_scripted", "keeper_rules"): match(["goal", "save", "save", "goal"]),
+        ("striker_scripted", "keeper_q"): match(["save", "goal", "goal", "goal"]),
+    }
+    summary = summarise(config, matches)
+    (row,) = summary["keeper_comparisons"]
+    assert (row["first"], row["other"], row["only_first_kept_out"], row["only_other_kept_out"]) == (
+        "keeper_rules",
+        "keeper_q",
+        2,
+        1,
+    )
+    assert row["mcnemar_p"] == mcnemar_exact_p(2, 1)
+    assert "| striker_scripted | keeper_rules vs keeper_q | 2 | 1 |" in markdown(config, summary, "cmd", [])
+
+
 @pytest.mark.slow
 def test_the_duels_experiment_tables_every_pairing_and_resumes(tmp_path, monkeypatch):
     import json

@@ -93,7 +93,30 @@ def summarise(config: DuelsConfig, matches: dict[tuple[str, str], list[dict[str,
                     "mcnemar_p": mcnemar_exact_p(only_first, only_other),
                 }
             )
-    return {"pairings": pairings, "comparisons": comparisons}
+    return {"pairings": pairings, "comparisons": comparisons, "keeper_comparisons": keeper_comparisons(config, matches)}
+
+
+def keeper_comparisons(config: DuelsConfig, matches: dict[tuple[str, str], list[dict[str, Any]]]) -> list[dict]:
+    """Every other keeper against the first (keeper_rules in configs/duels.yaml) on the same seeds, per
+    striker: the duels only one of them kept out, and McNemar's exact test on them."""
+    rows = []
+    first = config.keepers[0]
+    for striker in config.strikers:
+        for keeper in config.keepers[1:]:
+            a, b = matches[(striker, first)], matches[(striker, keeper)]
+            only_first = sum(x["outcome"] != GOAL and y["outcome"] == GOAL for x, y in zip(a, b, strict=True))
+            only_other = sum(y["outcome"] != GOAL and x["outcome"] == GOAL for x, y in zip(a, b, strict=True))
+            rows.append(
+                {
+                    "striker": striker,
+                    "first": first,
+                    "other": keeper,
+                    "only_first_kept_out": only_first,
+                    "only_other_kept_out": only_other,
+                    "mcnemar_p": mcnemar_exact_p(only_first, only_other),
+                }
+            )
+    return rows
 
 
 def run_duels(

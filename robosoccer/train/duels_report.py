@@ -1,4 +1,5 @@
-"""The duels experiment's report: goal and save rates per pairing, and the strikers compared per keeper."""
+"""The duels experiment's report: goal and save rates per pairing, the strikers compared per keeper and
+the keepers compared per striker."""
 
 from __future__ import annotations
 
@@ -44,5 +45,19 @@ def markdown(config: DuelsConfig, summary: dict[str, Any], command: str, timings
             lines.append(
                 f"| {c['keeper']} | {c['first']} vs {c['other']} | {c['only_first_scored']} | "
                 f"{c['only_other_scored']} | {c['mcnemar_p']:.3g} |"
+            )
+    if summary.get("keeper_comparisons"):
+        lines += [
+            "",
+            "The keepers on the same seeds, each against the first (exact McNemar test on the duels one kept out "
+            "and the other did not):",
+            "",
+            "| striker | keepers | only the first kept out | only the second kept out | p |",
+            "|---|---|---|---|---|",
+        ]
+        for c in summary["keeper_comparisons"]:
+            lines.append(
+                f"| {c['striker']} | {c['first']} vs {c['other']} | {c['only_first_kept_out']} | "
+                f"{c['only_other_kept_out']} | {c['mcnemar_p']:.3g} |"
             )
     return "\n".join(lines) + "\n"
