@@ -5,7 +5,8 @@ keepers:
 - keeper_rules
 - keeper_q
 - keeper_dqn
-duels: 100
+- keeper_learned
+duels: 200
 seed: 0
 max_cycles: 900
 env:
