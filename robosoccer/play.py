@@ -27,7 +27,7 @@ from robosoccer.sim.scene import KEEPER, STRIKER
 
 def play_match(
     striker: str | Policy = "rspso_striker",
-    keeper: str | Policy = "keeper_q",
+    keeper: str | Policy = "keeper_learned",
     duels: int = 5,
     seed: int = 0,
     config: PenaltyEnvConfig | dict[str, Any] | None = None,

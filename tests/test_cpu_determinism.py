@@ -24,7 +24,7 @@ KERNELS = (
     + [{"NPY_DISABLE_CPU_FEATURES": "X86_V3"}]
 )  # numpy's own loops (sin, exp, ...) at their baseline kernels
 KERNEL_IDS = [next(iter(k.values())) for k in KERNELS]
-KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
+KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn", "keeper_learned")
 
 
 def _run(command: list[str], kernel: dict[str, str], cwd: Path = ROOT) -> subprocess.CompletedProcess:

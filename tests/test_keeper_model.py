@@ -189,7 +189,7 @@ def test_the_online_update_moves_towards_what_was_seen():
     assert more.reaction_s < faster.reaction_s  # the more it saw, the nearer what it saw
 
 
-@pytest.mark.parametrize("keeper", ["keeper_rules", "keeper_q", "keeper_dqn"])
+@pytest.mark.parametrize("keeper", ["keeper_rules", "keeper_q", "keeper_dqn", "keeper_learned"])
 def test_every_shipped_keepers_card_holds_its_measured_model(keeper):
     from robosoccer.files import POLICY_DIR
 

@@ -63,7 +63,7 @@ def test_unknown_or_misplaced_policy_is_refused(make_env):
 def test_play_prints_outcomes_and_score(capsys):
     assert main(["play", "--duels", "1", "--seed", "2", "--no-replay"]) == 0  # the default: skill mode
     out = capsys.readouterr().out
-    assert "(skill mode): striker rspso_striker vs keeper keeper_q" in out
+    assert "(skill mode): striker rspso_striker vs keeper keeper_learned" in out
     assert "duel 1/1 (seed 2):" in out and "score: goal" in out
     assert main(["play", "--duels", "1", "--striker", "scripted_kick", "--keeper", "stand", "--no-replay"]) == 0
     assert "(joint mode)" in capsys.readouterr().out

@@ -111,7 +111,7 @@ def test_the_default_match_leaves_a_replay_that_verifies(tmp_path, capsys):
     path = tmp_path / "default.replay"
     assert main(["play", "--replay", str(path), "--json", str(tmp_path / "result.json")]) == 0
     out = capsys.readouterr().out
-    assert "striker rspso_striker vs keeper keeper_q" in out and "score: goal" in out and f"replay: {path}" in out
+    assert "striker rspso_striker vs keeper keeper_learned" in out and "score: goal" in out and f"replay: {path}" in out
     assert main(["replay", "verify", str(path)]) == 0
     assert "exact match: 5 duel(s)" in capsys.readouterr().out
 

@@ -63,7 +63,7 @@ def test_the_shootout_command_plays_records_and_writes_json(tmp_path, capsys):
     replay, result = tmp_path / "so.replay", tmp_path / "so.json"
     assert main(["shootout", "--rounds", "1", "--max-rounds", "2", "--replay", str(replay), "--json", str(result)]) == 0
     out = capsys.readouterr().out
-    assert "A = rspso_striker + keeper_q, B = striker_scripted + keeper_rules" in out and "final: A" in out
+    assert "A = rspso_striker + keeper_learned, B = striker_scripted + keeper_rules" in out and "final: A" in out
     data = json.loads(result.read_text())
     assert data["kind"] == "shootout" and 2 <= len(data["kicks"]) <= 4
     assert main(["replay", "info", str(replay)]) == 0

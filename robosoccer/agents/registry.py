@@ -108,7 +108,7 @@ POLICIES: dict[str, PolicyEntry] = {
         lambda env, agent: RandomPolicy(env.action_space(agent)), None, (STRIKER, KEEPER), "uniform random actions"
     ),
 }
-ROLE_DEFAULTS = {STRIKER: "rspso_striker", KEEPER: "keeper_q"}  # the shipped trained ones
+ROLE_DEFAULTS = {STRIKER: "rspso_striker", KEEPER: "keeper_learned"}  # the shipped trained ones
 
 
 class UnknownPolicyError(RobosoccerError, ValueError):

@@ -37,7 +37,7 @@ def add_commands(commands: Commands) -> None:
     play.add_argument(
         "--keeper",
         choices=keepers,
-        help=f"keeper policy (default {ROLE_DEFAULTS[KEEPER]}: the shipped Q-learning keeper)",
+        help=f"keeper policy (default {ROLE_DEFAULTS[KEEPER]}: the shipped learned keeper)",
     )
     play.add_argument("--config", help="YAML file (MatchConfig, e.g. configs/match.yaml); the flags override it")
     play.add_argument(
@@ -70,7 +70,7 @@ def add_commands(commands: Commands) -> None:
     shootout.add_argument(
         "--config",
         help="YAML file (ShootoutConfig, e.g. configs/shootout.yaml); the flags "
-        "override it; defaults: A = rspso_striker + keeper_q, "
+        "override it; defaults: A = rspso_striker + keeper_learned, "
         "B = striker_scripted + keeper_rules",
     )
     add_set(shootout)

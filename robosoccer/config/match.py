@@ -13,7 +13,7 @@ class MatchConfig(StrictModel):
     command's own flags (--duels, --striker, ...) override these."""
 
     striker: str = Field("rspso_striker", min_length=1, description="a striker policy (robosoccer play --help)")
-    keeper: str = Field("keeper_q", min_length=1, description="a keeper policy")
+    keeper: str = Field("keeper_learned", min_length=1, description="a keeper policy")
     duels: int = Field(5, ge=1)
     seed: int = Field(0, ge=0, description="seed of the first duel; duel i has seed + i")
     env: PenaltyEnvConfig = PenaltyEnvConfig()
@@ -28,7 +28,7 @@ class ShootoutConfig(StrictModel):
     """``robosoccer shootout --config`` (configs/shootout.yaml): two sides, best of ``rounds`` kicks
     each, then sudden death up to ``max_rounds`` rounds in all."""
 
-    a: ShootoutSideConfig = ShootoutSideConfig(striker="rspso_striker", keeper="keeper_q")
+    a: ShootoutSideConfig = ShootoutSideConfig(striker="rspso_striker", keeper="keeper_learned")
     b: ShootoutSideConfig = ShootoutSideConfig(striker="striker_scripted", keeper="keeper_rules")
     seed: int = Field(0, ge=0)
     rounds: int = Field(5, ge=1)
