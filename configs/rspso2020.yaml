@@ -6,7 +6,7 @@ distances_m: [0.15, 0.3, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0]
 angles_deg: [-60, -30, 0, 30, 60]
 shots_per_distance: 100
 chunk: 20
-opponents: [empty, keeper_rules, keeper_q, keeper_dqn]
+opponents: [empty, keeper_rules, keeper_q, keeper_dqn, keeper_learned]
 keeper_room_m: 0.45
 max_cycles: 900
 striker:

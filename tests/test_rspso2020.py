@@ -114,6 +114,20 @@ def test_the_shipped_configs_load():
     load_yaml(REPO / "configs" / "rspso2020_small.yaml", Rspso2020Config)
 
 
+def test_every_shipped_keeper_is_an_opponent_of_the_full_experiment():
+    from robosoccer.agents.registry import POLICIES
+    from robosoccer.config import load_yaml
+    from robosoccer.sim.scene import KEEPER
+
+    shipped = {
+        name
+        for name, entry in POLICIES.items()
+        if KEEPER in entry.roles and name.startswith("keeper_") and name != "keeper_still"
+    }
+    full = load_yaml(REPO / "configs" / "rspso2020.yaml", Rspso2020Config)
+    assert shipped <= set(full.opponents), shipped - set(full.opponents)
+
+
 def test_reports_name_the_commits_their_invocations_ran_at(tmp_path):
     from robosoccer.train.runs import made_at, record_timing, source_commit
 

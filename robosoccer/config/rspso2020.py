@@ -61,11 +61,12 @@ class Rspso2020Config(SkillDuelModel):
     angles_deg: tuple[float, ...] = (-60.0, -30.0, 0.0, 30.0, 60.0)
     shots_per_distance: int = Field(100, ge=1)
     chunk: int = Field(20, ge=1, description="duels per parallel job")
-    opponents: tuple[Literal["empty", "keeper_rules", "keeper_q", "keeper_dqn"], ...] = (
+    opponents: tuple[Literal["empty", "keeper_rules", "keeper_q", "keeper_dqn", "keeper_learned"], ...] = (
         "empty",
         "keeper_rules",
         "keeper_q",
         "keeper_dqn",
+        "keeper_learned",
     )
     keeper_room_m: float = Field(
         0.45,

@@ -20,8 +20,15 @@ OPPONENT_LABEL = {
     "keeper_rules": "against keeper_rules",
     "keeper_q": "against keeper_q",
     "keeper_dqn": "against keeper_dqn",
+    "keeper_learned": "against keeper_learned",
 }
-OPPONENT_COLOUR = {"empty": "tab:blue", "keeper_rules": "tab:red", "keeper_q": "tab:green", "keeper_dqn": "tab:purple"}
+OPPONENT_COLOUR = {
+    "empty": "tab:blue",
+    "keeper_rules": "tab:red",
+    "keeper_q": "tab:green",
+    "keeper_dqn": "tab:purple",
+    "keeper_learned": "tab:orange",
+}
 
 
 def figure(config: Rspso2020Config, summary: dict[str, Any], path: Path) -> Path:
