@@ -135,7 +135,31 @@ def test_reports_name_the_commits_their_invocations_ran_at(tmp_path):
     assert commit == "no git" or len(commit.split("+")[0]) == 7
     timings = record_timing(tmp_path, {"workers": 1, "duels": 2, "wall_s": 1.0})
     assert timings[-1]["commit"] == commit and made_at(timings) == f"commit {commit}"
-    assert made_at([{"commit": "abc1234"}, {"commit": "def5678"}, {}]) == "commits abc1234, def5678, not recorded"
+    assert made_at([{"commit": "abc1234"}, {"commit": "def5678"}]) == "commit def5678 (earlier invocations at abc1234)"
+    assert made_at([{"commit": "abc1234"}, {}]) == "commit not recorded (earlier invocations at abc1234)"
+    assert made_at([]) == "commit not recorded"
+
+
+def test_an_invocation_stopped_by_ctrl_c_or_an_error_keeps_its_wall_time(tmp_path):
+    from robosoccer.train.runs import read_timings, timed_invocation, wall_times
+
+    with timed_invocation(tmp_path, workers=2):
+        pass  # nothing to run: nothing recorded
+    assert read_timings(tmp_path) == []
+    with timed_invocation(tmp_path, workers=2) as invocation:
+        invocation["shots"] = 40
+    with pytest.raises(KeyboardInterrupt), timed_invocation(tmp_path, workers=1):
+        raise KeyboardInterrupt
+    with pytest.raises(OSError), timed_invocation(tmp_path, workers=1):
+        raise OSError("disk full")
+    timings = read_timings(tmp_path)
+    assert [t.get("stopped") for t in timings] == [None, "Ctrl-C", "OSError"]
+    assert all(t["wall_s"] >= 0 and "commit" in t for t in timings)
+    assert wall_times(timings, "shots") == (
+        "40 shots in 0.0 min with 2 worker(s); 0.0 min with 1 worker(s), stopped by Ctrl-C; "
+        "0.0 min with 1 worker(s), stopped by OSError"
+    )
+    assert wall_times([{"note": "kept by hand"}]) == "kept by hand" and wall_times([]) == "not recorded"
 
 
 def test_a_commit_has_changes_when_code_differs_not_when_a_report_or_a_run_does(tmp_path, monkeypatch):

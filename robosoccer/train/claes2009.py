@@ -24,7 +24,6 @@ from __future__ import annotations
 import csv
 import itertools
 import json
-import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -37,7 +36,7 @@ from robosoccer.learning.replications import mean_interval
 from robosoccer.train.drill import episode_seed
 from robosoccer.train.plots import moving_average
 from robosoccer.train.pool import WorkerPool
-from robosoccer.train.runs import claim_experiment_dir, finished, one_run_at_a_time, record_timing
+from robosoccer.train.runs import claim_experiment_dir, finished, one_run_at_a_time, read_timings, timed_invocation
 
 
 @dataclass(frozen=True)
@@ -205,11 +204,10 @@ def run_experiment(
 
     out = claim_experiment_dir(out, config, workers)
     jobs = plan(config, out)
-    started = time.perf_counter()
-    ran = run_jobs(jobs, workers, progress)
-    timings = record_timing(
-        out, {"workers": workers, "runs": ran, "wall_s": round(time.perf_counter() - started, 1)} if ran else None
-    )
+    with timed_invocation(out, workers) as invocation:
+        if ran := run_jobs(jobs, workers, progress):
+            invocation["runs"] = ran
+    timings = read_timings(out)
     summary = summarise(config, out, jobs)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())
     return write_report(config, out, summary, timings, command)

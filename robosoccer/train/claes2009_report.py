@@ -11,7 +11,7 @@ import yaml
 
 from robosoccer.config import Claes2009Config
 from robosoccer.train.plots import pyplot, save_figure
-from robosoccer.train.runs import made_at
+from robosoccer.train.runs import made_at, wall_times
 
 SELECTION_LABEL = {"epsilon_soft": "ε-soft", "epsilon_greedy": "ε-greedy", "softmax": "softmax"}
 ALGORITHM_LABEL = {"q_learning": "Q-Learning", "sarsa": "SARSA"}
@@ -194,9 +194,7 @@ def markdown(
         f"{env.learner_steps} decisions at {env.decision_hz} Hz after the first {env.balance_keyframes} keyframes of "
         "kick_left).",
         "",
-        "Wall time: "
-        + "; ".join(f"{t['runs']} runs with {t['workers']} worker(s) in {t['wall_s'] / 60:.1f} min" for t in timings)
-        + f" ({total_runs} runs in the grid).",
+        f"Wall time: {wall_times(timings, 'runs')} ({total_runs} runs in the grid).",
         "",
         "## Analysis",
         "",

@@ -10,7 +10,6 @@ other one by an exact McNemar test on the same seeds (which duels one scored and
 from __future__ import annotations
 
 import json
-import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -18,7 +17,7 @@ from typing import Any
 from robosoccer.config import DuelsConfig
 from robosoccer.files import write_atomically
 from robosoccer.rules.referee import GOAL, OUTCOMES, SAVE
-from robosoccer.train.runs import claim_experiment_dir, record_timing
+from robosoccer.train.runs import claim_experiment_dir, read_timings, timed_invocation
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 
@@ -135,23 +134,23 @@ def run_duels(
     out = claim_experiment_dir(out, config, workers)
     pairings = [Pairing(s, k, config) for s in config.strikers for k in config.keepers]
     pending = [(p, _file(out, p)) for p in pairings if not _file(out, p).exists()]
-    started = time.monotonic()
-    bar = tqdm(total=len(pending) * config.duels, desc="duels", unit="duel", disable=not progress)
-    try:
-        if workers == 1:
-            for item in pending:
-                bar.update(_play_and_store(item))
-        elif pending:
+    with timed_invocation(out, workers) as invocation:
+        bar = tqdm(total=len(pending) * config.duels, desc="duels", unit="duel", disable=not progress)
+        try:
+            if workers == 1:
+                for item in pending:
+                    bar.update(_play_and_store(item))
+            elif pending:
 
-            def advance(item: tuple[Pairing, Path], duels: int) -> None:
-                bar.update(duels)
+                def advance(item: tuple[Pairing, Path], duels: int) -> None:
+                    bar.update(duels)
 
-            WorkerPool(workers).run(_play_and_store, pending, on_done=advance)
-    finally:
-        bar.close()
-    timings = record_timing(
-        out, {"workers": workers, "wall_s": round(time.monotonic() - started, 1)} if pending else None
-    )
+                WorkerPool(workers).run(_play_and_store, pending, on_done=advance)
+        finally:
+            bar.close()
+        if pending:
+            invocation["jobs"] = len(pending)
+    timings = read_timings(out)
     matches = {(p.striker, p.keeper): json.loads(_file(out, p).read_text()) for p in pairings}
     summary = summarise(config, matches)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())

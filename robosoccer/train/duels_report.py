@@ -6,7 +6,7 @@ from __future__ import annotations
 from typing import Any
 
 from robosoccer.config import DuelsConfig
-from robosoccer.train.runs import made_at
+from robosoccer.train.runs import made_at, wall_times
 
 
 def _rate(rate: float, interval: list[float]) -> str:
@@ -14,7 +14,7 @@ def _rate(rate: float, interval: list[float]) -> str:
 
 
 def markdown(config: DuelsConfig, summary: dict[str, Any], command: str, timings: list[dict[str, Any]]) -> str:
-    wall = "; ".join(f"{t['wall_s'] / 60:.1f} min with {t['workers']} worker(s)" for t in timings) or "not recorded"
+    wall = wall_times(timings)
     kicks = sorted({str(p["kick"]) for p in summary["pairings"].values()})
     lines = [
         "# Every striker against every keeper",

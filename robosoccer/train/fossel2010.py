@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import csv
 import json
-import time
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,7 +29,7 @@ import numpy as np
 from robosoccer.config import Fossel2010Config, KeeperTrainConfig, validate
 from robosoccer.files import write_atomically
 from robosoccer.train.pool import WorkerPool
-from robosoccer.train.runs import claim_experiment_dir, finished, one_run_at_a_time, record_timing
+from robosoccer.train.runs import claim_experiment_dir, finished, one_run_at_a_time, read_timings, timed_invocation
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 KEEPERS = ("keeper_rules", "keeper_q", "keeper_dqn")
@@ -305,12 +304,11 @@ def run_fossel2010(
     from robosoccer.train.fossel2010_report import figures, markdown
 
     out = claim_experiment_dir(out, config, workers)
-    started = time.monotonic()
-    trainings, evaluations = plan(config, out)
-    shots = run_jobs(trainings, evaluations, workers, progress)
-    timings = record_timing(
-        out, {"workers": workers, "shots": shots, "wall_s": round(time.monotonic() - started, 1)} if shots else None
-    )
+    with timed_invocation(out, workers) as invocation:
+        trainings, evaluations = plan(config, out)
+        if shots := run_jobs(trainings, evaluations, workers, progress):
+            invocation["shots"] = shots
+    timings = read_timings(out)
     summary = summarise(config, out)
     figures(summary, out)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())

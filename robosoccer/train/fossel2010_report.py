@@ -11,7 +11,7 @@ import yaml
 
 from robosoccer.config import Fossel2010Config
 from robosoccer.train.plots import learning_curve, pyplot, save_figure
-from robosoccer.train.runs import made_at
+from robosoccer.train.runs import made_at, wall_times
 
 KEEPER_LABEL = {
     "keeper_rules": "hard-coded (keeper_rules)",
@@ -142,14 +142,7 @@ def markdown(config: Fossel2010Config, summary: dict[str, Any], command: str, ti
         "# Fossel 2010 reproduced: Q-learning, hard-coded and DQN goalkeepers",
         "",
         f"Made at {made_at(timings)} with `{command}`. Wall time on this machine, by invocation (a rerun "
-        "skips the jobs already on disk): "
-        + "; ".join(
-            f"{t['shots']} shots with {t['workers']} worker(s) in {t['wall_s'] / 60:.1f} min"
-            if t.get("wall_s") is not None
-            else f"{t.get('note', 'not recorded')}"
-            for t in timings
-        )
-        + ".",
+        "skips the jobs already on disk): " + wall_times(timings, "shots") + ".",
         "",
         "Shots: launched along the ground from the penalty mark plus an offset "
         f"(x {shots.start_x_m.low:+.2f}..{shots.start_x_m.high:+.2f} m, y {shots.start_y_m.low:+.2f}.."

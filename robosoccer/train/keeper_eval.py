@@ -14,7 +14,6 @@ learned keeper from ``policy_files`` (or policies/), or any other keeper of the 
 from __future__ import annotations
 
 import json
-import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,7 +23,7 @@ from robosoccer.config import KeeperEvalConfig, validate
 from robosoccer.files import write_atomically
 from robosoccer.train.fossel2010 import experiment_seeds
 from robosoccer.train.pool import WorkerPool
-from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
+from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, read_timings, timed_invocation
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 LOADERS = {  # a learned keeper read from a policy file: (module, class)
@@ -192,11 +191,10 @@ def run_keeper_eval(
     from robosoccer.train.keeper_eval_report import figure, markdown
 
     out = claim_experiment_dir(out, config, workers)
-    started = time.monotonic()
-    shots = run_jobs(plan(config, out), workers, progress)
-    timings = record_timing(
-        out, {"workers": workers, "shots": shots, "wall_s": round(time.monotonic() - started, 1)} if shots else None
-    )
+    with timed_invocation(out, workers) as invocation:
+        if shots := run_jobs(plan(config, out), workers, progress):
+            invocation["shots"] = shots
+    timings = read_timings(out)
     summary = summarise(config, out)
     figure(summary, out)
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())

@@ -12,7 +12,7 @@ import yaml
 
 from robosoccer.config import KeeperEvalConfig
 from robosoccer.train.plots import pyplot, save_figure
-from robosoccer.train.runs import made_at
+from robosoccer.train.runs import made_at, wall_times
 
 ALPHA = 0.05
 
@@ -52,12 +52,12 @@ def _policy_line(keeper: str, config: KeeperEvalConfig) -> str | None:
 def markdown(config: KeeperEvalConfig, summary: dict[str, Any], command: str, timings: list[dict[str, Any]]) -> str:
     seeds = summary["seeds"]
     baseline = summary["baseline"]
-    wall = "; ".join(f"{t['shots']} shots with {t['workers']} worker(s) in {t['wall_s'] / 60:.1f} min" for t in timings)
+    wall = wall_times(timings, "shots")
     lines = [
         "# Keepers on fossel2010's evaluation shots",
         "",
         f"Made at {made_at(timings)} with `{command}`. Wall time, by invocation (a rerun skips the chunks on disk): "
-        f"{wall or 'none recorded'}.",
+        f"{wall}.",
         "",
         f"Shots: {config.eval_shots} of fossel2010's evaluation list (seed {seeds['eval_shots']}), env seeds "
         f"from {seeds['eval_envs']}: every keeper faces the same shots with the same perception noise. Save rate: "

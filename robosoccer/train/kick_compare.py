@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import json
 import math
-import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -30,7 +29,7 @@ from robosoccer.sim.skills.kick import ball_position_for_kick
 from robosoccer.sim.world import PHYSICS_HZ
 from robosoccer.spec import KICK_CONTROLLERS
 from robosoccer.train.drill import episode_seed
-from robosoccer.train.runs import claim_experiment_dir, record_timing
+from robosoccer.train.runs import claim_experiment_dir, read_timings, timed_invocation
 
 SPOTS = ("penalty_mark", "centre")
 
@@ -207,23 +206,25 @@ def run_kick_compare(
     out = claim_experiment_dir(out, config, workers)
     jobs = plan(config)
     pending = [(job, _job_file(out, job)) for job in jobs if not _job_file(out, job).exists()]
-    started = time.monotonic()
-    bar = tqdm(total=sum(j.last - j.first for j, _ in pending), desc="kick_compare", unit="kick", disable=not progress)
-    try:
-        if workers == 1:
-            for item in pending:
-                bar.update(_run_and_store(item))
-        elif pending:
+    with timed_invocation(out, workers) as invocation:
+        bar = tqdm(
+            total=sum(j.last - j.first for j, _ in pending), desc="kick_compare", unit="kick", disable=not progress
+        )
+        try:
+            if workers == 1:
+                for item in pending:
+                    bar.update(_run_and_store(item))
+            elif pending:
 
-            def advance(item: tuple[CompareJob, Path], kicks: int) -> None:
-                bar.update(kicks)
+                def advance(item: tuple[CompareJob, Path], kicks: int) -> None:
+                    bar.update(kicks)
 
-            WorkerPool(workers).run(_run_and_store, pending, on_done=advance)
-    finally:
-        bar.close()
-    timings = record_timing(
-        out, {"workers": workers, "wall_s": round(time.monotonic() - started, 1)} if pending else None
-    )
+                WorkerPool(workers).run(_run_and_store, pending, on_done=advance)
+        finally:
+            bar.close()
+        if pending:
+            invocation["jobs"] = len(pending)
+    timings = read_timings(out)
     trials = [KickTrial(**row) for job in jobs for row in json.loads(_job_file(out, job).read_text())]
     summary = summarise(config, trials)
     pictures = figures(config, summary, out)

@@ -10,7 +10,7 @@ from typing import Any
 from robosoccer.config import KickCompareConfig
 from robosoccer.spec import KICK_CONTROLLERS
 from robosoccer.train.plots import pyplot, save_figure
-from robosoccer.train.runs import made_at
+from robosoccer.train.runs import made_at, wall_times
 
 SPOT_NAMES = {"penalty_mark": "penalty mark", "centre": "centre spot"}
 
@@ -114,7 +114,7 @@ def markdown(
     timings: list[dict[str, Any]],
     pictures: dict[str, str],
 ) -> str:
-    wall = "; ".join(f"{t['wall_s'] / 60:.1f} min with {t['workers']} worker(s)" for t in timings) or "not recorded"
+    wall = wall_times(timings)
     lines = [
         "# The learned kick against the scripted one, on an empty goal",
         "",

@@ -32,7 +32,7 @@ import numpy as np
 from robosoccer.config import Rspso2020Config, validate
 from robosoccer.files import write_atomically
 from robosoccer.train.pool import WorkerPool
-from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, record_timing
+from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, read_timings, timed_invocation
 from robosoccer.train.stats import wilson_interval
 
 PAPER_SUCCESS = {0.15: 1.0, 1.5: 0.75}  # seed 000, section 4: "almost all" at 15 cm, 75% at 1.5 m
@@ -319,13 +319,13 @@ def run_rspso2020(
     from robosoccer.train.rspso2020_report import figure, markdown
 
     out = claim_experiment_dir(out, config, workers)
-    started = time.monotonic()
-    jobs = plan(config, out)
-    ran = any(not Path(j.file).exists() for j in jobs)
-    duels = run_jobs(jobs, workers, progress)
-    timings = record_timing(
-        out, {"workers": workers, "duels": duels, "wall_s": round(time.monotonic() - started, 1)} if ran else None
-    )
+    with timed_invocation(out, workers) as invocation:
+        jobs = plan(config, out)
+        ran = any(not Path(j.file).exists() for j in jobs)
+        duels = run_jobs(jobs, workers, progress)
+        if ran:
+            invocation["duels"] = duels
+    timings = read_timings(out)
     summary = summarise(config, jobs)
     figure(config, summary, out / "success_rate.png")
     write_atomically(out / "results.json", (json.dumps(summary, indent=1) + "\n").encode())

@@ -13,7 +13,7 @@ from robosoccer.config import Rspso2020Config
 from robosoccer.files import kick_model_path
 from robosoccer.train.optimisers import OPTIMISER_NAMES, OPTIMISERS, markdown_table
 from robosoccer.train.plots import pyplot, save_figure
-from robosoccer.train.runs import made_at
+from robosoccer.train.runs import made_at, wall_times
 
 OPPONENT_LABEL = {
     "empty": "empty goal (keeper aside)",
@@ -135,15 +135,8 @@ def markdown(config: Rspso2020Config, summary: dict[str, Any], command: str, tim
         "# Seed 000 reproduced: RSPSO aiming, success rate by distance",
         "",
         f"Made at {made_at(timings)} with `{command}`. Wall time on this machine, by invocation (a rerun "
-        "skips the jobs already on disk): "
-        + (
-            "; ".join(
-                f"{t['duels']} duels and the comparison jobs left with {t['workers']} worker(s) in "
-                f"{t['wall_s'] / 60:.1f} min"
-                for t in timings
-            )
-            or "not recorded"
-        )
+        "skips the jobs already on disk; each also ran the comparison's jobs left): "
+        + wall_times(timings, "duels")
         + ".",
         "",
         f"Duels: `rspso_striker` (RSPSO, {s.particles} particles, {s.budget} evaluations per decision, power "

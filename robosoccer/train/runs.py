@@ -10,6 +10,7 @@ import os
 import signal
 import subprocess
 import threading
+import time
 from collections.abc import Callable
 from contextlib import contextmanager
 from pathlib import Path
@@ -118,20 +119,62 @@ def source_commit() -> str:
 
 
 def made_at(timings: list[dict[str, Any]]) -> str:
-    """The commits a report's invocations ran at, for its first lines."""
+    """The commit the report was written at (its last invocation's) and, when they differ, the commits
+    of the invocations before it, for a report's first lines."""
     commits = list(dict.fromkeys(t.get("commit", "not recorded") for t in timings)) or ["not recorded"]
-    return ("commit " if len(commits) == 1 else "commits ") + ", ".join(commits)
+    last = timings[-1].get("commit", "not recorded") if timings else "not recorded"
+    earlier = [c for c in commits if c != last]
+    return f"commit {last}" + (f" (earlier invocations at {', '.join(earlier)})" if earlier else "")
 
 
 def record_timing(out: Path, entry: dict[str, Any] | None) -> list[dict[str, Any]]:
     """Every invocation's wall time and commit (``timing.json``), with ``entry`` added when this one ran
     anything. The commit is the one the invocation started at (``claim_experiment_dir``)."""
-    path = out / "timing.json"
-    timings = json.loads(path.read_text()) if path.exists() else []
+    timings = read_timings(out)
     if entry is not None:
         timings.append({**entry, "commit": _STARTED_AT.get(Path(out).resolve()) or source_commit()})
-        write_atomically(path, (json.dumps(timings, indent=2) + "\n").encode())
+        write_atomically(out / "timing.json", (json.dumps(timings, indent=2) + "\n").encode())
     return timings
+
+
+def read_timings(out: Path) -> list[dict[str, Any]]:
+    path = out / "timing.json"
+    return json.loads(path.read_text()) if path.exists() else []
+
+
+@contextmanager
+def timed_invocation(out: Path, workers: int):
+    """Time an invocation's jobs into ``timing.json``. The caller puts its count (``shots``, ``duels``,
+    ``runs`` or ``jobs``) into the yielded entry once its jobs are done; an invocation that ran nothing
+    sets none and is not recorded. One stopped by Ctrl-C or an error is recorded with its wall time and
+    what stopped it, so the report's wall times still add up."""
+    started = time.monotonic()
+    entry: dict[str, Any] = {"workers": workers}
+    try:
+        yield entry
+    except BaseException as error:
+        stopped = "Ctrl-C" if isinstance(error, KeyboardInterrupt) else type(error).__name__
+        record_timing(out, {**entry, "wall_s": round(time.monotonic() - started, 1), "stopped": stopped})
+        raise
+    if len(entry) > 1:
+        record_timing(out, {**entry, "wall_s": round(time.monotonic() - started, 1)})
+
+
+def wall_times(timings: list[dict[str, Any]], unit: str | None = None) -> str:
+    """A report's wall time by invocation, ``unit`` naming the count each entry holds."""
+    parts = []
+    for t in timings:
+        if "wall_s" not in t:
+            parts.append(t.get("note", "not recorded"))
+            continue
+        minutes = f"{t['wall_s'] / 60:.1f} min with {t['workers']} worker(s)"
+        if "stopped" in t:
+            parts.append(f"{minutes}, stopped by {t['stopped']}")
+        elif unit is not None and unit in t:
+            parts.append(f"{t[unit]} {unit} in {minutes}")
+        else:
+            parts.append(minutes)
+    return "; ".join(parts) or "not recorded"
 
 
 def finished(summary: Any) -> Any:
