@@ -227,7 +227,9 @@ def _tiny(episodes, **extra):
 def test_a_resumed_training_equals_an_uninterrupted_one_and_its_policy_plays_a_duel(tmp_path, monkeypatch):
     duels = {"duel_every": 3, "duel_strikers": ["rspso_striker"], "validation_duels": 1, "duel_max_cycles": 240}
     train_learned_keeper(_tiny(5, **duels), tmp_path / "whole", progress=False)
+    monkeypatch.setattr("robosoccer.train.keeper_learned.source_commit", lambda: "aaaaaaa")
     train_learned_keeper(_tiny(4, **duels), tmp_path / "parts", progress=False)  # stops at 4 ...
+    monkeypatch.setattr("robosoccer.train.keeper_learned.source_commit", lambda: "bbbbbbb")
     summary = train_learned_keeper(_tiny(5, **duels), tmp_path / "parts", progress=False)  # ... goes on to 5
     for name in ("episodes.csv", "validation.csv"):
         assert (tmp_path / "whole" / name).read_text() == (tmp_path / "parts" / name).read_text()
@@ -242,6 +244,10 @@ def test_a_resumed_training_equals_an_uninterrupted_one_and_its_policy_plays_a_d
     assert [v["episode"] for v in progress["validations"]] == [2, 4, 5]
     assert card["episodes"] == progress["best_episode"]  # the policy is the best validated checkpoint
     assert card["training"]["perceptions"] == ["truth", "noisy"] and card["seed"] == 2520
+    assert progress["source_commits"] == ["aaaaaaa", "bbbbbbb"]  # both processes' code, in the order it ran
+    latest = json.loads((tmp_path / "parts" / "checkpoint" / "keeper_learned.json").read_text())
+    assert latest["source_commits"] == ["aaaaaaa", "bbbbbbb"] and latest["source_commit"] == "bbbbbbb"
+    assert card["source_commits"][-1] == card["source_commit"]  # the best one names the code up to its save
     # through the registry, in a duel against the scripted striker
     monkeypatch.setattr("robosoccer.files.POLICY_DIR", tmp_path / "parts")
     _with_the_learned_kick(tmp_path / "parts")

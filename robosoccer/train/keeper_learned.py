@@ -75,6 +75,7 @@ class LearnedRecord:
     best_validation: float | None = None  # the mean over the perceptions of the on-target save rates
     best_episode: int | None = None
     validations: list[dict[str, Any]] = field(default_factory=list)
+    source_commits: list[str] = field(default_factory=list)  # every commit the run's processes ran at
 
 
 class LearnedKeeperCourse(Course):
@@ -94,7 +95,10 @@ class LearnedKeeperCourse(Course):
         return self.config.validation_shots
 
     def start(self, rows: list[dict[str, Any]]) -> None:
-        """Nothing to do: the goals so far are in the record, the shots seen in the learner's card."""
+        """The goals so far are in the record, the shots seen in the learner's card; only this process's
+        commit is added to the record's."""
+        if self.source_commit not in self.record.source_commits:
+            self.record.source_commits.append(self.source_commit)
 
     def make_env(self) -> PerceptionEnvs:
         return PerceptionEnvs(self.config)
@@ -184,7 +188,8 @@ class LearnedKeeperCourse(Course):
     def card(self, rows: list[dict[str, Any]]) -> dict[str, Any]:
         return {
             "training": self.config.model_dump(mode="json"),
-            "source_commit": self.source_commit,
+            "source_commit": self.source_commit,  # the code that wrote this card
+            "source_commits": self.record.source_commits,
             "seed": self.config.seed,
             "episodes": self.record.episodes_done,
             "goals_conceded_in_training": self.record.goals,
