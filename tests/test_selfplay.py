@@ -181,6 +181,45 @@ def test_a_checkpoint_below_its_roles_best_sends_the_learner_back_to_the_best(tm
     assert run.current("keeper").id == "keeper-2" and run.learners["keeper"].agent.table.values(state)[0] == 123.0
 
 
+def test_every_opponent_keeps_a_checkpoint_only_if_it_is_no_worse_against_each_opponent(tmp_path):
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.backends import LocalBackend
+    from robosoccer.train.selfplay import SelfPlayRun
+    from robosoccer.train.selfplay_best import keep_best
+
+    config = load_yaml(SMALL, SelfPlayConfig).model_copy(update={"best_rule": "every_opponent"})
+    run = SelfPlayRun(config, tmp_path, LocalBackend(1))
+    run.start_or_resume()
+    run.state.best = {"striker": "striker-0", "keeper": "keeper-0"}
+    run.state.validation_wins = {"striker-0": {"keeper_rules": 20, "keeper-0": 26}}
+    run.state.validation = {"striker-0": 46 / 80}
+    one_sided = run._add_member("striker", phase=1)  # more in all, fewer against the baseline
+    run.state.validation_wins[one_sided.id] = {"keeper_rules": 11, "keeper-0": 40}
+    run.state.validation[one_sided.id] = 51 / 80
+    assert keep_best(run, one_sided)["back_to"] == "striker-0"  # pooled would have kept it
+    even = run._add_member("striker", phase=3)
+    run.state.validation_wins[even.id] = {"keeper_rules": 20, "keeper-0": 27}
+    run.state.validation[even.id] = 47 / 80
+    assert keep_best(run, even) is None and run.state.best["striker"] == even.id
+
+
+def test_validation_counts_each_opponents_wins(tmp_path):
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.backends import LocalBackend
+    from robosoccer.train.selfplay import SelfPlayRun
+    from robosoccer.train.selfplay_best import validate
+
+    config = load_yaml(SMALL, SelfPlayConfig).model_copy(update={"validation_duels": 2})
+    run = SelfPlayRun(config, tmp_path, LocalBackend(1))
+    run.start_or_resume()
+    rows = validate(run, run.league.get("keeper-0"))
+    wins = run.state.validation_wins["keeper-0"]
+    assert set(wins) == {"striker_scripted", "striker-0"}
+    for opponent, count in wins.items():
+        assert count == sum(r["won"] for r in rows if r["opponent"] == opponent)
+    assert run.state.validation["keeper-0"] == sum(wins.values()) / 4
+
+
 def test_pfsp_draws_the_opponents_a_learner_sometimes_beats_most_often(tmp_path):
     even, far_above, far_below = (
         Member(n, "striker", "baseline", r) for n, r in (("e", 1000), ("a", 1600), ("b", 400))

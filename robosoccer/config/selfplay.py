@@ -107,6 +107,12 @@ class SelfPlayConfig(SkillDuelModel):
     validation_seed: int = Field(
         200_000, ge=0, description="validation duel i has seed validation_seed + i, in every pairing"
     )
+    best_rule: Literal["pooled", "every_opponent"] = Field(
+        "pooled",
+        description="what 'below the best' means: pooled, fewer validation duels won over all opponents "
+        "together; every_opponent, fewer won against any one of them (a new best must win at least as "
+        "many against each opponent as the old, as the final check asks of it against its start)",
+    )
     elo_k: float = Field(16.0, gt=0)
     initial_rating: float = 1000.0
     baseline_strikers: tuple[str, ...] = ("striker_scripted",)

@@ -54,14 +54,27 @@ def validate(run: SelfPlayRun, member: Member) -> list[dict[str, Any]]:
             }
         )
     run.state.validation[member.id] = sum(r["won"] for r in rows) / len(rows)
+    wins = dict.fromkeys(names, 0)
+    for opponent_id, row in zip(names, rows, strict=True):
+        wins[opponent_id] += row["won"]
+    run.state.validation_wins[member.id] = wins
     return rows
+
+
+def at_least_as_good(run: SelfPlayRun, member: Member, best: Member) -> bool:
+    """``member`` against ``best`` on validation, by the config's ``best_rule`` (ties go to the newer)."""
+    s = run.state
+    if run.config.best_rule == "pooled":
+        return s.validation[member.id] >= s.validation[best.id]
+    mine, theirs = s.validation_wins[member.id], s.validation_wins[best.id]
+    return all(mine[opponent] >= wins for opponent, wins in theirs.items())
 
 
 def keep_best(run: SelfPlayRun, member: Member) -> dict[str, Any] | None:
     """After ``member``'s validation: it becomes its role's best, or the learner falls back."""
     s = run.state
     best = run.league.get(s.best[member.role])
-    if s.validation[member.id] >= s.validation[best.id]:
+    if at_least_as_good(run, member, best):
         s.best[member.role] = member.id
         return None
     assert best.file is not None

@@ -39,6 +39,7 @@ class RunState:
     dqn_episodes: int = 0
     rows: dict[str, int] = field(default_factory=lambda: dict.fromkeys(LOG_FIELDS, 0))
     validation: dict[str, float] = field(default_factory=dict)  # member -> its validation win rate
+    validation_wins: dict[str, dict[str, int]] = field(default_factory=dict)  # member -> opponent -> wins
     best: dict[str, str] = field(default_factory=dict)  # role -> its best member on validation
     fallbacks: list[dict[str, Any]] = field(default_factory=list)  # each phase whose checkpoint was not kept
 
