@@ -21,6 +21,7 @@ opponents:
 - keeper_rules
 - keeper_q
 - keeper_dqn
+- keeper_learned
 keeper_room_m: 0.45
 max_cycles: 900
 env:
