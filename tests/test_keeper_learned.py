@@ -120,6 +120,46 @@ def test_a_learning_keeper_waits_while_its_state_holds_and_learns_every_decision
     assert keeper.episodes == 1
 
 
+def test_a_demonstrator_plays_the_shot_and_the_table_learns_its_decisions_in_its_own_frame():
+    from robosoccer.sim.field import GOAL_LINE_X_M
+
+    still, dive_left, dive_right, roll = (
+        keeper_action(n) for n in ("stand_still", "dive_left", "dive_right", "roll_right")
+    )
+
+    class Demonstrator:
+        def __init__(self, actions):
+            self.actions, self.seen = list(actions), []
+
+        def reset(self, rng):
+            pass
+
+        def act(self, observation, info):
+            self.seen.append(info)
+            return self.actions.pop(0)
+
+    demonstrator = Demonstrator([still, still, dive_right, still, roll])
+    keeper = LearnedKeeper(LearnedKeeperConfig(epsilon_start=1.0, epsilon_end=1.0), learning=True)
+    keeper.demonstrator = demonstrator  # epsilon 1: without it every decision would be random
+    keeper.reset(np.random.default_rng(0))
+    far, near = info(offset=-0.3, ahead=1.5), info(offset=-0.3, ahead=0.3)  # to the keeper's right: mirrored
+    assert keeper.act(None, far) == still and keeper.act(None, far) == still  # held: one decision
+    assert keeper.act(None, near) == dive_right  # the demonstrator's skill, played as it chose it
+    assert keeper.act(None, {**near, "deciding": False}) == still  # asked while the dive runs, as it expects
+    lying = info(offset=-0.3, ahead=0.2, posture="lying_right")
+    assert keeper.act(None, lying) == roll  # outside the menu: played, not recorded
+    assert demonstrator.actions == [] and len(demonstrator.seen) == 5
+    seen = demonstrator.seen[0]["ball"]
+    assert seen["distance_to_line_m"] == pytest.approx(seen["position_xy"][0] - GOAL_LINE_X_M)
+    assert [action for _, action, _ in keeper._episode] == [still, dive_left]  # in the table's frame
+    near_state = keeper.discretiser.state(near)[0]
+    keeper.end_episode(1.0)
+    assert keeper.table.visits[near_state][dive_left] == 1 and keeper.table.visits.sum() == 2
+    keeper.learning = False  # played, it decides itself: the demonstrator, out of actions, is not asked
+    keeper.reset(np.random.default_rng(1))
+    assert keeper.act(None, near) == dive_right  # greedy: the one skill it has tried there, mirrored back
+
+
 def test_a_frozen_copys_recorded_shots_teach_the_learner_what_playing_them_would_have():
     settings = LearnedKeeperConfig(epsilon_start=0.3, epsilon_end=0.3)
     shots = [
@@ -226,6 +266,7 @@ def _tiny(episodes, **extra):
 @pytest.mark.slow
 def test_a_resumed_training_equals_an_uninterrupted_one_and_its_policy_plays_a_duel(tmp_path, monkeypatch):
     duels = {"duel_every": 3, "duel_strikers": ["rspso_striker"], "validation_duels": 1, "duel_max_cycles": 240}
+    duels["demonstrations"] = 2  # keeper_rules plays the first two, resumed or not
     train_learned_keeper(_tiny(5, **duels), tmp_path / "whole", progress=False)
     monkeypatch.setattr("robosoccer.train.keeper_learned.source_commit", lambda: "aaaaaaa")
     train_learned_keeper(_tiny(4, **duels), tmp_path / "parts", progress=False)  # stops at 4 ...

@@ -26,6 +26,11 @@ tried in that state, stand_still always among them.
 ``recorded`` (a list) makes a learning keeper keep each shot's decisions and outcome instead of
 learning from them: self-play's workers play a frozen copy and the learner applies them in duel order
 (``apply_recorded``), as keeper_q and keeper_dqn do.
+
+``demonstrator`` (a keeper_rules, while learning) plays the shot instead: it reads the keeper's own
+fitted path, and the table records its decisions in the table's states and learns from the shot's
+reward as from its own (off-policy Q-learning from demonstrations). Its skills outside the menu (the
+rolls, forward) are played and not recorded. Why: docs/keeper.md.
 """
 
 from __future__ import annotations
@@ -70,6 +75,7 @@ class LearnedKeeper:
         self._held: tuple[int, ...] | None = None
         self._last: dict[str, Any] = {}
         self._wait_until_s = 0.0
+        self.demonstrator: Any = None
 
     def reset(self, rng: np.random.Generator) -> None:
         self.rng = rng
@@ -77,6 +83,8 @@ class LearnedKeeper:
         self._held = None
         if self.fit is not None:
             self.fit.reset()
+        if self.demonstrator is not None:
+            self.demonstrator.reset(rng)
         s = self.settings
         self._wait_until_s = 0.0  # exploring starts: the table's early waits get tried, whatever it prefers
         if self.learning and rng.random() < s.explore_wait_share:
@@ -90,19 +98,27 @@ class LearnedKeeper:
     def act(self, observation: np.ndarray, info: dict[str, Any]) -> int:
         if self.fit is not None:
             self.fit.add(info)  # every sighting, also while a motion runs
-        if not info.get("deciding", False):
+        demonstrating = self.learning and self.demonstrator is not None
+        if not info.get("deciding", False) and not demonstrating:
             return STAND_STILL  # ignored by the env while a motion runs
         if self.fit is not None:
             info = {**info, "ball": self.fit.ball(info, GOAL_LINE_X_M)}
+        shown = self._demonstration(observation, info) if demonstrating else None
+        if not info.get("deciding", False):
+            return STAND_STILL
         state, mirrored = self.discretiser.state(info)
-        if self._held == state:
+        if self._held == state and shown in (None, STAND_STILL):
             return STAND_STILL  # standing still goes on until the state changes
         mask = np.asarray(info["action_mask"]).astype(bool) & self.menu
         if mirrored:
             mask = mask[MIRRORED]
         values = self.table.values(state)
         allowed = np.flatnonzero(mask)
-        if self.learning and info.get("time_s", 0.0) < self._wait_until_s:
+        if shown is not None:
+            action = int(MIRRORED[shown]) if mirrored else shown  # in the table's frame
+            if not mask[action]:
+                return shown  # a skill the table does not have: played, not recorded
+        elif self.learning and info.get("time_s", 0.0) < self._wait_until_s:
             action = STAND_STILL
         elif self.learning and self.rng.random() < self.epsilon():
             action = int(self.rng.choice(allowed))
@@ -115,6 +131,15 @@ class LearnedKeeper:
         self._held = state if action == STAND_STILL else None
         self._last = {"state": list(state), "mirrored": mirrored, "q_values": [float(v) for v in values]}
         return int(MIRRORED[action]) if mirrored else action
+
+    def _demonstration(self, observation: np.ndarray, info: dict[str, Any]) -> int:
+        """The demonstrator's action on ``info`` (with the fitted ball), asked every step as it expects."""
+        ball = dict(info["ball"])
+        if self.fit is not None:
+            ball["distance_to_line_m"] = ball["position_xy"][0] - GOAL_LINE_X_M
+            if not ball.get("tracked", True):
+                ball["approaching"] = False
+        return int(self.demonstrator.act(observation, {**info, "ball": ball}))
 
     def explain(self) -> dict[str, Any]:
         """For a replay: the state of its last decision (in the ball's side's frame) and its values."""

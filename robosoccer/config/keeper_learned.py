@@ -130,6 +130,13 @@ class LearnedKeeperTrainConfig(EnvPresetModel):
     duel_max_cycles: int = Field(600, ge=1, description="control steps per duel before a timeout (kept out)")
     validation_duels: int = Field(0, ge=0, description="greedy duels per duel striker at each validation")
     validation_duel_seed: int = Field(2523, ge=0, description="the validation duels' seeds start here")
+    demonstrations: int = Field(
+        0,
+        ge=0,
+        description="the first n training episodes are played by keeper_rules reading the keeper's fitted "
+        "path (demonstrator), the table learning from them as from its own; 0: none",
+    )
+    demonstrator: KeeperRulesConfig = KeeperRulesConfig()
 
     @model_validator(mode="before")
     @classmethod

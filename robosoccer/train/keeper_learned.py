@@ -20,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from robosoccer.agents.keeper_learned import LearnedKeeper
+from robosoccer.agents.keeper_rules import RulesKeeper
 from robosoccer.agents.registry import make_policy
 from robosoccer.config import PenaltyEnvConfig
 from robosoccer.config.keeper_learned import LearnedKeeperTrainConfig
@@ -89,6 +90,7 @@ class LearnedKeeperCourse(Course):
     def __init__(self, config: LearnedKeeperTrainConfig) -> None:
         super().__init__(config, LearnedKeeperLearner(LearnedKeeper(config.learner, learning=True)), LearnedRecord)
         self.source_commit = source_commit()  # of this process: a resumed run names the code it went on with
+        self.demonstrator = RulesKeeper(config.demonstrator) if config.demonstrations else None
 
     @property
     def validations(self) -> int:
@@ -111,6 +113,7 @@ class LearnedKeeperCourse(Course):
         return self.config.duel_strikers[(index // every) % len(self.config.duel_strikers)]
 
     def play(self, env: PerceptionEnvs, index: int) -> tuple[ShotResult | DuelResult, dict[str, Any]]:
+        self.learner.agent.demonstrator = self.demonstrator if index < self.config.demonstrations else None
         striker = self.duel_striker(index)
         return self._play_drill(env, index) if striker is None else self._play_duel(env, index, striker)
 
