@@ -78,6 +78,15 @@ def main(argv: list[str] | None = None) -> int:
         else f"- Training episode `i`: shot `i` of list {training['shot_seed']} under "
         f"`{'`, `'.join(training['perceptions'])}` perception in turn; env seed `episode_seed({training['seed']}, i)`.",
         "- The env's `sparse` reward: +1 kept out, -1 goal.",
+        *(
+            [
+                f"- Demonstrations: episodes 0-{training['demonstrations'] - 1} were played by keeper_rules "
+                "reading the keeper's own fitted path; the table learnt from its decisions and their rewards "
+                "as from its own (off-policy), and played its own from then on."
+            ]
+            if training.get("demonstrations")
+            else []
+        ),
         f"- Validation every {training['validation_every']} episodes, greedy: the {training['validation_shots']} "
         f"shots of list {training['validation_shot_seed']} under each perception (on-target shots kept out)"
         + (
