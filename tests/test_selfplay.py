@@ -325,6 +325,46 @@ def _scalars(accumulator, run: Path, tag: str):
     return board.Scalars(tag)
 
 
+@pytest.mark.slow
+@SHARED_RUN
+def test_a_final_evaluation_stopped_midway_plays_only_the_pairings_it_had_not_finished(tmp_path, two_worker_run):
+    import shutil
+
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.backends import LocalBackend
+    from robosoccer.train.selfplay import SelfPlayRun
+    from robosoccer.train.selfplay_report import PLAYED_PAIRINGS, final_evaluation
+
+    whole, _ = two_worker_run
+    out = tmp_path / "run"
+    shutil.copytree(whole, out)
+    (out / "final_evaluation.json").unlink()
+    run = SelfPlayRun(load_yaml(SMALL, SelfPlayConfig), out, LocalBackend(1))
+    run.start_or_resume()
+    played = []
+    plain_map = run.backend.map
+
+    def map_then_stop(function, jobs):
+        if len(played) == 2:
+            raise KeyboardInterrupt  # Ctrl-C during the third pairing
+        played.append(len(jobs))
+        return plain_map(function, jobs)
+
+    run.backend.map = map_then_stop
+    with pytest.raises(KeyboardInterrupt):
+        final_evaluation(run, progress=False)
+    assert len((out / PLAYED_PAIRINGS).read_text().splitlines()) == 2
+    with (out / PLAYED_PAIRINGS).open("a") as handle:
+        handle.write('{"striker": "cut sh')  # a line a kill cut short is played again, not trusted
+    played.clear()
+    run.backend.map = lambda function, jobs: played.append(len(jobs)) or plain_map(function, jobs)
+    result = final_evaluation(run, progress=False)
+    assert result == json.loads((whole / "final_evaluation.json").read_text())
+    pairings = len(result["pairings"])
+    assert len(played) == pairings - 2  # the two finished pairings were not played again
+    assert not (out / PLAYED_PAIRINGS).exists()
+
+
 def test_a_run_directory_of_another_config_is_refused(tmp_path):
     from robosoccer.cli import main
 

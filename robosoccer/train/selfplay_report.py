@@ -6,7 +6,8 @@ each phase. With ``final_eval_duels``: each role's final checkpoint (its best on
 its newest), its start (``striker-0``, ``keeper-0``) and the baselines in every striker x keeper
 pairing on held-out seeds (``final_evaluation.md`` and ``.json``): goal rates with 95% Wilson
 intervals, and each role's final checkpoint against its start on the same seeds (McNemar).
-Rerunning a finished run's command writes these again (the final evaluation is kept once played).
+Rerunning a finished run's command writes these again (the final evaluation is kept once played, and
+a stopped one keeps the pairings it finished).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 ROLE_COLOURS = {"striker": "#1f5fbf", "keeper": "#c0309a"}  # the robots' team colours
 FINAL_SEED_OFFSET = 1_000_000  # the final evaluation's seeds lie apart from the phases' evaluation seeds
 OTHER = {"striker": "keeper", "keeper": "striker"}
+PLAYED_PAIRINGS = "final_evaluation_pairings.jsonl"  # the final evaluation's pairings as they end (resuming)
 
 
 def _pairing(role: str, me: str, opponent: str) -> tuple[str, str]:
@@ -97,13 +99,10 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
     strikers, keepers = side("striker", c.baseline_strikers), side("keeper", c.baseline_keepers)
     seeds = [c.eval_seed + FINAL_SEED_OFFSET + i for i in range(c.final_eval_duels)]
     pairs = [(s, k) for s in strikers for k in keepers]
-    jobs = [run._job(seed, run.member_spec(s), run.member_spec(k)) for s, k in pairs for seed in seeds]
-    if progress:
-        print(f"final evaluation: {len(pairs)} pairings x {len(seeds)} duels on {run.backend.name}")
-    results = run.backend.map(run_duel_job, jobs)
+    chunks = _played_pairings(run, pairs, seeds, progress)
     table, goals_of = [], {}
-    for i, (striker, keeper) in enumerate(pairs):
-        chunk = results[i * len(seeds) : (i + 1) * len(seeds)]
+    for striker, keeper in pairs:
+        chunk = chunks[striker.id, keeper.id]
         goals_of[striker.id, keeper.id] = [bool(r["goal"]) for r in chunk]
         goals = sum(r["goal"] for r in chunk)
         low, high = wilson_interval(goals, len(chunk))
@@ -153,7 +152,45 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
         "final_against_start": comparisons,
     }
     write_atomically(path, (json.dumps(result, indent=2) + "\n").encode())
+    (run.dir / PLAYED_PAIRINGS).unlink(missing_ok=True)
     return result
+
+
+def _played_pairings(run, pairs: list, seeds: list[int], progress: bool) -> dict[tuple[str, str], list[dict]]:
+    """Each pairing's duel results, played one pairing at a time: each is appended to ``PLAYED_PAIRINGS``
+    as it ends, so a run stopped during the final evaluation plays only the pairings still missing."""
+    from tqdm import tqdm
+
+    log = run.dir / PLAYED_PAIRINGS
+    played: dict[tuple[str, str], list[dict]] = {}
+    if log.exists():
+        for line in log.read_text().splitlines():
+            try:
+                entry = json.loads(line)
+            except json.JSONDecodeError:
+                continue  # a line cut short by a kill: that pairing is played again
+            if entry["seeds"] == [seeds[0], seeds[-1], len(seeds)]:
+                played[entry["striker"], entry["keeper"]] = entry["results"]
+    missing = [(s, k) for s, k in pairs if (s.id, k.id) not in played]
+    if progress:
+        print(f"final evaluation: {len(pairs)} pairings x {len(seeds)} duels on {run.backend.name}", flush=True)
+    bar = tqdm(total=len(pairs) * len(seeds), initial=(len(pairs) - len(missing)) * len(seeds), disable=not progress)
+    bar.set_description("final evaluation")
+    for striker, keeper in missing:
+        jobs = [run._job(seed, run.member_spec(striker), run.member_spec(keeper)) for seed in seeds]
+        results = [{"goal": bool(r["goal"]), "outcome": r["outcome"]} for r in run.backend.map(run_duel_job, jobs)]
+        played[striker.id, keeper.id] = results
+        entry = {
+            "striker": striker.id,
+            "keeper": keeper.id,
+            "seeds": [seeds[0], seeds[-1], len(seeds)],
+            "results": results,
+        }
+        with log.open("a") as handle:
+            handle.write(json.dumps(entry) + "\n")
+        bar.update(len(seeds))
+    bar.close()
+    return played
 
 
 def final_markdown(result: dict[str, Any]) -> str:
