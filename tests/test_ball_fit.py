@@ -23,9 +23,17 @@ def rolling(start=(-3.2, 0.1), target_y=0.6, speed=1.5, deceleration=0.35, hz=30
     ]
 
 
-def fitted(sightings, now):
-    fit = BallFit(window_s=1.0, speed_window_s=0.4)
-    fit.sightings = list(sightings)
+KEEPER_XY = (-4.4, 0.0)
+
+
+def with_range(sightings):
+    """(t, x, y) sightings as the fit keeps them: with their range from a keeper at ``KEEPER_XY``."""
+    return [(t, x, y, math.hypot(x - KEEPER_XY[0], y - KEEPER_XY[1])) for t, x, y in sightings]
+
+
+def fitted(sightings, now, weights="equal"):
+    fit = BallFit(window_s=1.0, speed_window_s=0.4, weights=weights)
+    fit.sightings = with_range(sightings)
     return fit.path(now, LINE_X)
 
 
@@ -53,6 +61,26 @@ def test_with_noisy_sightings_the_fit_finds_the_impact_better_than_two_sightings
     assert np.percentile(fit_errors, 90) < 0.15
 
 
+def test_range_weights_find_the_impact_better_when_far_sightings_are_the_noisy_ones():
+    rng = np.random.default_rng(6)
+    errors: dict[str, list[float]] = {"equal": [], "range": []}
+    for _ in range(300):
+        target = float(rng.uniform(-0.8, 0.8))
+        exact = rolling(start=(-2.4, 0.1), target_y=target, speed=2.0, seconds=0.6)
+        # a bearing error of 2 degrees: across the line of sight, in proportion to the range
+        noisy = []
+        for t, x, y in exact:
+            spread = 0.035 * math.hypot(x - KEEPER_XY[0], y - KEEPER_XY[1])
+            noisy.append((t, x + rng.normal(0, 0.01), y + rng.normal(0, spread)))
+        for weights, found in errors.items():
+            found.append(abs(fitted(noisy, noisy[-1][0], weights).impact_y_m - target))
+    equal, weighted = np.array(errors["equal"]), np.array(errors["range"])
+    assert np.sqrt(np.mean(weighted**2)) < 0.95 * np.sqrt(np.mean(equal**2))  # about 0.9 on these seeds
+    assert np.mean(weighted < equal) > 0.5
+    exact = rolling(target_y=0.4)
+    assert fitted(exact, exact[-1][0], "range").impact_y_m == pytest.approx(0.4, abs=1e-9)  # no bias
+
+
 def test_a_ball_lying_still_or_going_away_is_not_approaching():
     rng = np.random.default_rng(4)
     still = [(i / 30, -3.2 + rng.normal(0, 0.03), rng.normal(0, 0.03)) for i in range(20)]
@@ -73,7 +101,7 @@ def test_each_sighting_is_taken_once_and_old_ones_are_forgotten():
     for step in range(60):  # 60 Hz infos, a sighting every other one
         time_s = step / 60
         fit.add(ball_info(time_s, time_s % (1 / 30), (-3.2 - (time_s - time_s % (1 / 30)), 0.0)))
-    times = [t for t, _, _ in fit.sightings]
+    times = [t for t, _, _, _ in fit.sightings]
     assert times == sorted(set(times)) and len(times) == 16  # 0.5 s of sightings at 30 Hz
     assert times[-1] - times[0] <= 0.5 + 1e-9
 
@@ -92,14 +120,14 @@ def test_the_ball_info_carries_the_fit_and_without_enough_sightings_the_perceive
         },
     }
     assert fit.ball(perceived, LINE_X) == perceived["ball"]
-    fit.sightings = rolling(target_y=-0.3)
+    fit.sightings = with_range(rolling(target_y=-0.3))
     ball = fit.ball({**perceived, "time_s": 0.6}, LINE_X)
     assert ball["impact_y_m"] == pytest.approx(-0.3, abs=1e-9)
     assert ball["impact_offset_m"] == pytest.approx(-0.5, abs=1e-9) and ball["tracked"]
     # a still ball: not known to lie still until it has been seen a while without moving
-    fit.sightings = [(i / 30, -3.2, 0.0) for i in range(6)]
+    fit.sightings = with_range([(i / 30, -3.2, 0.0) for i in range(6)])
     assert not fit.ball({**perceived, "time_s": 0.2}, LINE_X)["tracked"]
-    fit.sightings = [(i / 30, -3.2, 0.0) for i in range(30)]
+    fit.sightings = with_range([(i / 30, -3.2, 0.0) for i in range(30)])
     ball = fit.ball({**perceived, "time_s": 1.0}, LINE_X)
     assert ball["tracked"] and not ball["approaching"] and ball["impact_offset_m"] is None
 

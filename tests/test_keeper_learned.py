@@ -224,6 +224,13 @@ def test_a_keeper_loads_from_its_card_and_a_damaged_one_is_refused_in_one_line(t
     assert np.array_equal(loaded.table.q, keeper.table.q) and loaded.episodes == 7
     assert loaded.card["policy"] == "keeper_learned" and loaded.settings == keeper.settings
     card = json.loads((tmp_path / "keeper_learned.json").read_text())
+    # a card written before fit_weights existed loads with the equal weights it was trained with
+    del card["learner"]["state"]["fit_weights"]
+    (tmp_path / "keeper_learned.json").write_text(json.dumps(card))
+    assert LearnedKeeper.load(tmp_path / "keeper_learned.npz").fit.weights == "equal"
+    ranged = LearnedKeeper(LearnedKeeperConfig.model_validate({"state": {"fit_weights": "range"}}))
+    ranged.save(tmp_path / "ranged.npz", episodes=1, seed=1)
+    assert LearnedKeeper.load(tmp_path / "ranged.npz").fit.weights == "range"
     cases = {
         "truncated": lambda: (tmp_path / "keeper_learned.npz").write_bytes(b"PK\x03\x04 not a zip"),
         "pickled": lambda: (tmp_path / "keeper_learned.npz").write_bytes(pickle.dumps({"q": 1})),

@@ -207,6 +207,7 @@ def test_every_shipped_config_validates_with_its_model():
         "keeper_dqn": models.KeeperTrainConfig,
         "keeper_learned": models.LearnedKeeperTrainConfig,
         "keeper_learned_demo": models.LearnedKeeperTrainConfig,
+        "keeper_learned_demo2": models.LearnedKeeperTrainConfig,
         "keeper_eval": models.KeeperEvalConfig,
         "kick_q": models.KickTrainConfig,
         "kick_policy": models.KickTrainConfig,

@@ -51,6 +51,15 @@ STAND_STILL = 0
 TRAIN_WITH = "robosoccer train keeper_learned --config configs/keeper_learned.yaml"
 
 
+def rules_view(fitted_ball: dict[str, Any]) -> dict[str, Any]:
+    """A ball info with a fitted path (``BallFit.ball``) as keeper_rules reads one: its distance to the
+    line from the fitted position, and not approaching while the fit does not know yet."""
+    ball = dict(fitted_ball, distance_to_line_m=fitted_ball["position_xy"][0] - GOAL_LINE_X_M)
+    if not ball.get("tracked", True):
+        ball["approaching"] = False
+    return ball
+
+
 class LearnedKeeper:
     name = "keeper_learned"
     action_mode = "skill"
@@ -61,7 +70,8 @@ class LearnedKeeper:
         self.settings = settings or LearnedKeeperConfig()
         s = self.settings
         self.discretiser = LearnedDiscretiser(s.state)
-        self.fit = BallFit(s.state.fit_window_s, s.state.fit_speed_window_s) if s.state.track == "fitted" else None
+        fitted = s.state.track == "fitted"
+        self.fit = BallFit(s.state.fit_window_s, s.state.fit_speed_window_s, s.state.fit_weights) if fitted else None
         self.table = table or MeanQTable(self.discretiser.shape, s.min_alpha, s.gamma, s.initial_q)
         if self.table.shape != self.discretiser.shape:
             raise KeeperTableError(f"table of shape {self.table.shape}, the state space is {self.discretiser.shape}")
@@ -134,11 +144,7 @@ class LearnedKeeper:
 
     def _demonstration(self, observation: np.ndarray, info: dict[str, Any]) -> int:
         """The demonstrator's action on ``info`` (with the fitted ball), asked every step as it expects."""
-        ball = dict(info["ball"])
-        if self.fit is not None:
-            ball["distance_to_line_m"] = ball["position_xy"][0] - GOAL_LINE_X_M
-            if not ball.get("tracked", True):
-                ball["approaching"] = False
+        ball = rules_view(info["ball"]) if self.fit is not None else info["ball"]
         return int(self.demonstrator.act(observation, {**info, "ball": ball}))
 
     def explain(self) -> dict[str, Any]:

@@ -50,6 +50,11 @@ class LearnedStateConfig(StrictModel):
     )
     fit_window_s: float = Field(1.0, gt=0, le=2.0, description="fitted: the sightings the line is drawn through")
     fit_speed_window_s: float = Field(0.4, gt=0, le=2.0, description="fitted: the sightings the speed comes from")
+    fit_weights: Literal["equal", "range"] = Field(
+        "equal",
+        description="fitted: the line's weights, equal or 1 / (0.1 m + range)^2 (near sightings are the precise "
+        "ones); equal is the default so a card written before this setting loads as it was trained",
+    )
 
     @model_validator(mode="after")
     def _edges(self) -> LearnedStateConfig:

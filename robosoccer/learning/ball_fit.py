@@ -8,20 +8,25 @@ sightings gives the direction, and a straight-line fit of the distance along it 
 last ``speed_window_s`` gives the speed (a ball counts as moving only if that speed stands clear of the
 fit's own standard error).
 Sightings of the ball lying still before a kick lie on that line too (where it starts), so they do not
-bend it. Sums are exactly rounded (``math.fsum``) and the direction is closed-form, so the fit is the same
-on every CPU.
+bend it. With ``weights="range"`` the line weighs each sighting by 1 / (``RANGE_FLOOR_M`` + its range from
+the keeper)^2: a bearing error moves a sighting across the path in proportion to its range, so near
+sightings are the precise ones (what it is worth: docs/keeper.md). Sums are exactly rounded
+(``math.fsum``) and the direction is closed-form, so the fit is the same on every CPU.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 MIN_SIGHTINGS = 3
 MIN_SPEED_MPS = 0.05  # slower is a ball lying still
 MOTION_SIGMAS = 3.0  # and a speed within this many standard errors of 0 is sighting noise on a still ball
 STILL_AFTER_S = 0.5  # a ball seen this long without moving lies still; before that the fit cannot tell yet
+RANGE_FLOOR_M = 0.1  # range weights: 1 / (this + range)^2, so a sighting at the keeper's feet is not infinite
+
+Sighting = tuple[float, float, float, float]  # time (s), field x and y (m), range from the keeper (m)
 
 
 @dataclass(frozen=True)
@@ -41,13 +46,19 @@ def _mean(values: list[float]) -> float:
     return math.fsum(values) / len(values)
 
 
-def principal_axis(sightings: list[tuple[float, float, float]]) -> tuple[tuple[float, float], tuple[float, float]]:
-    """The centre of the sightings' points and the unit direction of their total least-squares line."""
+def principal_axis(
+    sightings: list[Sighting], weights: list[float] | None = None
+) -> tuple[tuple[float, float], tuple[float, float]]:
+    """The (weighted) centre of the sightings' points and the unit direction of their (weighted) total
+    least-squares line."""
     xs, ys = [s[1] for s in sightings], [s[2] for s in sightings]
-    cx, cy = _mean(xs), _mean(ys)
-    sxx = math.fsum((x - cx) ** 2 for x in xs)
-    syy = math.fsum((y - cy) ** 2 for y in ys)
-    sxy = math.fsum((x - cx) * (y - cy) for x, y in zip(xs, ys, strict=True))
+    w = weights or [1.0] * len(sightings)
+    total = math.fsum(w)
+    cx = math.fsum(wi * x for wi, x in zip(w, xs, strict=True)) / total
+    cy = math.fsum(wi * y for wi, y in zip(w, ys, strict=True)) / total
+    sxx = math.fsum(wi * (x - cx) ** 2 for wi, x in zip(w, xs, strict=True))
+    syy = math.fsum(wi * (y - cy) ** 2 for wi, y in zip(w, ys, strict=True))
+    sxy = math.fsum(wi * (x - cx) * (y - cy) for wi, x, y in zip(w, xs, ys, strict=True))
     angle = 0.5 * math.atan2(2.0 * sxy, sxx - syy)
     return (cx, cy), (math.cos(angle), math.sin(angle))
 
@@ -76,10 +87,13 @@ def along_axis(sightings, now_s: float, line_x_m: float, centre, direction) -> F
 class BallFit:
     """Collects a keeper's sightings from its infos and fits the path over the recent ones."""
 
-    def __init__(self, window_s: float = 1.0, speed_window_s: float = 0.4) -> None:
+    def __init__(
+        self, window_s: float = 1.0, speed_window_s: float = 0.4, weights: Literal["equal", "range"] = "equal"
+    ) -> None:
         self.window_s = window_s
         self.speed_window_s = speed_window_s
-        self.sightings: list[tuple[float, float, float]] = []
+        self.weights = weights
+        self.sightings: list[Sighting] = []
 
     def reset(self) -> None:
         self.sightings = []
@@ -93,7 +107,8 @@ class BallFit:
         if self.sightings and seen_at <= self.sightings[-1][0]:
             return
         x, y = ball["position_xy"]
-        self.sightings.append((seen_at, float(x), float(y)))
+        kx, ky = ball["keeper_xy"]
+        self.sightings.append((seen_at, float(x), float(y), math.hypot(float(x) - kx, float(y) - ky)))
         while seen_at - self.sightings[0][0] > self.window_s:
             self.sightings.pop(0)
 
@@ -101,7 +116,10 @@ class BallFit:
         """The fitted path, None with fewer than ``MIN_SIGHTINGS`` sightings in the window."""
         if len(self.sightings) < MIN_SIGHTINGS:
             return None
-        centre, direction = principal_axis(self.sightings)
+        weights = None
+        if self.weights == "range":
+            weights = [1.0 / (RANGE_FLOOR_M + s[3]) ** 2 for s in self.sightings]
+        centre, direction = principal_axis(self.sightings, weights)
         recent = [s for s in self.sightings if self.sightings[-1][0] - s[0] <= self.speed_window_s]
         if len(recent) < MIN_SIGHTINGS:
             recent = self.sightings
