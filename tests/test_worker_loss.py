@@ -66,6 +66,21 @@ def test_the_pool_runs_the_jobs_of_a_dead_worker_again(monkeypatch, tmp_path, ca
     assert len(warning) == 1 and "run again on a new pool of 2" in warning[0]
 
 
+@pytest.mark.parametrize("workers", [1, 2])
+def test_counted_jobs_advance_by_what_each_played_inline_or_on_a_pool_that_loses_a_worker(
+    monkeypatch, tmp_path, workers
+):
+    from robosoccer.train.pool import run_counted
+
+    if workers == 2:
+        killing(monkeypatch, tmp_path, sys.modules[__name__], "_square")
+    counts: list[int] = []
+    run_counted(_dies_once if workers == 2 else _square, [1, 2, 3], workers, lambda n: counts.append(n) or True)
+    assert sorted(counts) == [1, 4, 9]  # each once, although advance returns something (as tqdm's update does)
+    run_counted(_square, [], workers, counts.append)
+    assert len(counts) == 3
+
+
 def _run_files(out: Path) -> dict[str, bytes]:
     return {str(p.relative_to(out)): p.read_bytes() for p in sorted(out.rglob("episodes.csv"))}
 

@@ -129,7 +129,7 @@ def run_duels(
     from tqdm import tqdm
 
     from robosoccer.train.duels_report import markdown
-    from robosoccer.train.pool import WorkerPool
+    from robosoccer.train.pool import run_counted
 
     out = claim_experiment_dir(out, config, workers)
     pairings = [Pairing(s, k, config) for s in config.strikers for k in config.keepers]
@@ -137,15 +137,7 @@ def run_duels(
     with timed_invocation(out, workers) as invocation:
         bar = tqdm(total=len(pending) * config.duels, desc="duels", unit="duel", disable=not progress)
         try:
-            if workers == 1:
-                for item in pending:
-                    bar.update(_play_and_store(item))
-            elif pending:
-
-                def advance(item: tuple[Pairing, Path], duels: int) -> None:
-                    bar.update(duels)
-
-                WorkerPool(workers).run(_play_and_store, pending, on_done=advance)
+            run_counted(_play_and_store, pending, workers, bar.update)
         finally:
             bar.close()
         if pending:

@@ -201,7 +201,7 @@ def run_kick_compare(
     from tqdm import tqdm
 
     from robosoccer.train.kick_compare_report import figures, markdown
-    from robosoccer.train.pool import WorkerPool
+    from robosoccer.train.pool import run_counted
 
     out = claim_experiment_dir(out, config, workers)
     jobs = plan(config)
@@ -211,15 +211,7 @@ def run_kick_compare(
             total=sum(j.last - j.first for j, _ in pending), desc="kick_compare", unit="kick", disable=not progress
         )
         try:
-            if workers == 1:
-                for item in pending:
-                    bar.update(_run_and_store(item))
-            elif pending:
-
-                def advance(item: tuple[CompareJob, Path], kicks: int) -> None:
-                    bar.update(kicks)
-
-                WorkerPool(workers).run(_run_and_store, pending, on_done=advance)
+            run_counted(_run_and_store, pending, workers, bar.update)
         finally:
             bar.close()
         if pending:

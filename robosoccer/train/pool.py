@@ -101,3 +101,23 @@ class WorkerPool:
 
     def __exit__(self, *_exc) -> None:
         self.close()
+
+
+def run_counted(
+    function: Callable[[Any], int], jobs: Sequence[Any], workers: int, advance: Callable[[int], Any]
+) -> None:
+    """``function(job)`` for every job, in this process on one worker or on a ``WorkerPool``; each job
+    returns how many units (duels, kicks) it played and ``advance`` gets that count as it ends (a
+    progress bar's ``update``). The experiments whose jobs store their own results use it."""
+    if workers == 1:
+        for job in jobs:
+            advance(function(job))
+        return
+    if not jobs:
+        return
+
+    def done(_job: Any, count: int) -> None:  # returns no followers, whatever advance returns
+        advance(count)
+
+    with WorkerPool(workers) as pool:
+        pool.run(function, jobs, on_done=done)
