@@ -6,7 +6,7 @@ keepers:
 - keeper_learned
 baseline: keeper_rules
 policy_files:
-  keeper_learned: runs/keeper_learned_demo/keeper_learned.npz
+  keeper_learned: runs/keeper_learned_demo2/keeper_learned.npz
 perceptions:
 - truth
 - noisy
