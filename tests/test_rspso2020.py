@@ -162,7 +162,7 @@ def test_an_invocation_stopped_by_ctrl_c_or_an_error_keeps_its_wall_time(tmp_pat
     assert wall_times([{"note": "kept by hand"}]) == "kept by hand" and wall_times([]) == "not recorded"
 
 
-def test_a_commit_has_changes_when_code_differs_not_when_a_report_or_a_run_does(tmp_path, monkeypatch):
+def test_a_commit_has_changes_when_code_differs_not_when_a_report_a_run_or_prose_does(tmp_path, monkeypatch):
     import subprocess
 
     from robosoccer.train.runs import source_commit
@@ -170,7 +170,7 @@ def test_a_commit_has_changes_when_code_differs_not_when_a_report_or_a_run_does(
     def git(*args):
         subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t", *args], cwd=tmp_path, check=True)
 
-    for name in ("code.py", "reports/r/report.md", "runs/r/progress.json"):
+    for name in ("code.py", "reports/r/report.md", "runs/r/progress.json", "README.md", "docs/a.md", "pkg/README.md"):
         (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / name).write_text("0")
     git("init", "-q")
@@ -182,6 +182,12 @@ def test_a_commit_has_changes_when_code_differs_not_when_a_report_or_a_run_does(
     (tmp_path / "reports/r/report.md").write_text("1")
     (tmp_path / "runs/r/progress.json").write_text("1")
     assert source_commit() == clean  # a running training's checkpoint does not taint another report's stamp
+    (tmp_path / "README.md").write_text("1")
+    (tmp_path / "docs/a.md").write_text("1")
+    assert source_commit() == clean  # prose written while an experiment runs is not its code
+    (tmp_path / "pkg/README.md").write_text("1")
+    assert source_commit() == clean + "+changes"  # only the top README is prose: a package's may be data
+    (tmp_path / "pkg/README.md").write_text("0")
     (tmp_path / "code.py").write_text("1")
     assert source_commit() == clean + "+changes"
 

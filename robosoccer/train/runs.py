@@ -99,16 +99,19 @@ def _same_config(path: Path, config) -> bool:
         return False
 
 
+_NOT_CODE = (":!reports", ":!runs", ":!docs", ":!/README.md")  # pathspecs from the clone's top
+
+
 def source_commit() -> str:
     """The git commit of the clone around the working directory, ``+changes`` when tracked files outside
-    reports/ and runs/ (what experiments and trainings write, not code) differ from it, or ``no git``
-    (an installed package run elsewhere)."""
+    reports/ and runs/ (what experiments and trainings write) and docs/ and README.md (prose no code
+    reads) differ from it, or ``no git`` (an installed package run elsewhere)."""
     try:
         head = subprocess.run(
             ["git", "rev-parse", "--short=7", "HEAD"], capture_output=True, text=True, check=True
         ).stdout.strip()
         dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!reports", ":!runs"],
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", *_NOT_CODE],
             capture_output=True,
             text=True,
             check=True,
