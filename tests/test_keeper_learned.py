@@ -200,6 +200,38 @@ def test_an_optimistic_learner_waits_on_ties_and_played_takes_only_skills_it_tri
     assert keeper.act(None, shot) == keeper_action("stand_still")  # played: untried skills are not taken
 
 
+def test_before_the_kick_a_skill_and_its_mirror_are_one_choice_and_the_side_is_a_coin():
+    keeper = LearnedKeeper(LearnedKeeperConfig())
+    on_the_mark = info(offset=None, approaching=False)  # tracked and not coming: no side in the state
+    state = keeper.discretiser.state(on_the_mark)[0]
+    assert keeper.discretiser.unsided(state)
+    assert not keeper.discretiser.unsided(keeper.discretiser.state(info(offset=0.3))[0])
+    lying = keeper.discretiser.state(info(offset=None, approaching=False, posture="lying_left"))[0]
+    assert not keeper.discretiser.unsided(lying)  # its own posture has a side
+    dive_left, dive_right = keeper_action("dive_left"), keeper_action("dive_right")
+    strafe_left, strafe_right = keeper_action("strafe_left"), keeper_action("strafe_right")
+    q, visits = keeper.table.q[state], keeper.table.visits[state]
+    q[:], visits[0] = -0.2, 10
+    q[[dive_left, dive_right]], visits[[dive_left, dive_right]] = (0.5, 0.78), 100
+    q[strafe_right], visits[strafe_right] = 0.6, 4  # strafe_left untried: the pair is worth 0.6
+
+    def choices(n=200):
+        picked = []
+        for seed in range(n):
+            keeper.reset(np.random.default_rng(seed))
+            picked.append(keeper.act(None, on_the_mark))
+        return picked
+
+    picked = choices()  # the dives' mean 0.64 beats the strafes' 0.6, though dive_right alone is 0.78
+    assert set(picked) == {dive_left, dive_right} and 70 < picked.count(dive_left) < 130
+    q[strafe_right] = 0.7  # now the strafes: strafe_left too, the mirror of one it tried
+    assert set(choices()) == {strafe_left, strafe_right}
+    sided = keeper.discretiser.state(info(offset=0.3, ahead=0.3))[0]
+    keeper.table.q[sided][[dive_left, dive_right]], keeper.table.visits[sided][[dive_left, dive_right]] = (0.2, 0.9), 5
+    keeper.reset(np.random.default_rng(0))
+    assert keeper.act(None, info(offset=0.3, ahead=0.3)) == dive_right  # a state with a side stays greedy
+
+
 def test_exploring_starts_stand_still_up_to_a_random_moment_only_while_learning():
     settings = LearnedKeeperConfig(explore_wait_share=1.0, explore_wait_max_s=1.0, epsilon_start=0, epsilon_end=0)
     keeper = LearnedKeeper(settings, learning=True)

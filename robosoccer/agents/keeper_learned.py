@@ -132,6 +132,8 @@ class LearnedKeeper:
             action = STAND_STILL
         elif self.learning and self.rng.random() < self.epsilon():
             action = int(self.rng.choice(allowed))
+        elif self.discretiser.unsided(state):
+            action = self._either_side(state, mask)
         else:
             if not self.learning:  # played, only what it has tried (stand_still always)
                 tried = allowed[(self.table.visits[state][allowed] > 0) | (allowed == STAND_STILL)]
@@ -141,6 +143,21 @@ class LearnedKeeper:
         self._held = state if action == STAND_STILL else None
         self._last = {"state": list(state), "mirrored": mirrored, "q_values": [float(v) for v in values]}
         return int(MIRRORED[action]) if mirrored else action
+
+    def _either_side(self, state: tuple[int, ...], mask: np.ndarray) -> int:
+        """Greedy in a state that has no side (no impact point, standing): a skill and its mirror are one
+        choice, worth the mean of the two (of those tried, while played), and its side is a coin. Why: such
+        a state says nothing of the side, and a keeper that always goes the same way there is one a
+        striker who knows it beats every time (docs/keeper.md)."""
+        q, visits = self.table.values(state), self.table.visits[state]
+        pair = np.stack([np.arange(len(MIRRORED)), MIRRORED])  # each action with its mirror
+        known = (visits[pair] > 0) | (pair == STAND_STILL) if not self.learning else np.ones(pair.shape, bool)
+        known &= mask[pair]
+        counted = known.sum(axis=0)
+        worth = np.where(counted > 0, (q[pair] * known).sum(axis=0) / np.maximum(counted, 1), -np.inf)
+        best = int(np.argmax(worth))  # ties: the first, stand_still
+        sides = [int(a) for a in dict.fromkeys((best, int(MIRRORED[best]))) if mask[a]]
+        return sides[0] if len(sides) == 1 else sides[int(self.rng.random() < 0.5)]
 
     def _demonstration(self, observation: np.ndarray, info: dict[str, Any]) -> int:
         """The demonstrator's action on ``info`` (with the fitted ball), asked every step as it expects."""

@@ -63,6 +63,10 @@ class LearnedDiscretiser:
         path_m = max(0.0, ahead_m) * speed / -vx  # along the ball's path, not just x
         return float(arrival_time_s(path_m, speed, self.settings.deceleration_mps2))
 
+    def unsided(self, state: tuple[int, ...]) -> bool:
+        """Whether ``state`` says nothing of a side: no impact point, and standing (or lying otherwise)."""
+        return state[1] == len(self.impact) and state[0] in (0, 3)
+
     def state(self, info: dict[str, Any]) -> tuple[tuple[int, int, int], bool]:
         """The state of a keeper's ``info`` and whether it is mirrored (the ball comes to its right)."""
         ball, posture = info["ball"], info["posture"]
