@@ -99,7 +99,7 @@ def _same_config(path: Path, config) -> bool:
         return False
 
 
-_NOT_CODE = (":!reports", ":!runs", ":!docs", ":!/README.md")  # pathspecs from the clone's top
+_NOT_CODE = (":!reports", ":!runs", ":!docs", ":!/README.md")  # README.md from the top only, not a package's
 
 
 def source_commit() -> str:
