@@ -365,6 +365,33 @@ def test_a_final_evaluation_stopped_midway_plays_only_the_pairings_it_had_not_fi
     assert not (out / PLAYED_PAIRINGS).exists()
 
 
+@pytest.mark.slow
+@SHARED_RUN
+def test_a_final_evaluation_is_played_again_only_when_the_finals_are_others(tmp_path, two_worker_run):
+    import shutil
+
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.backends import LocalBackend
+    from robosoccer.train.selfplay import SelfPlayRun
+    from robosoccer.train.selfplay_report import final_evaluation
+
+    whole, _ = two_worker_run
+    out = tmp_path / "run"
+    shutil.copytree(whole, out)
+    run = SelfPlayRun(load_yaml(SMALL, SelfPlayConfig), out, LocalBackend(1))
+    run.start_or_resume()
+    played = []
+    plain_map = run.backend.map
+    run.backend.map = lambda function, jobs: played.append(len(jobs)) or plain_map(function, jobs)
+    kept = json.loads((whole / "final_evaluation.json").read_text())
+    assert final_evaluation(run, progress=False) == kept and not played  # the same finals: kept
+    older = {**kept, "finals": {role: f"{member}-of-fewer-phases" for role, member in kept["finals"].items()}}
+    (out / "final_evaluation.json").write_text(json.dumps(older))
+    assert final_evaluation(run, progress=False) == kept
+    assert len(played) == len(kept["pairings"])
+    assert json.loads((out / "final_evaluation.json").read_text()) == kept
+
+
 def test_a_run_directory_of_another_config_is_refused(tmp_path):
     from robosoccer.cli import main
 

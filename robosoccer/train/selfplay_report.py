@@ -86,10 +86,13 @@ def ratings_figure(run, path: Path) -> Path:
 def final_evaluation(run, progress: bool) -> dict[str, Any]:
     """Every striker x keeper pairing of the final learners and the baselines, on held-out seeds."""
     path = run.dir / "final_evaluation.json"
-    if path.exists():
-        return json.loads(path.read_text())
     c = run.config
     finals = {role: run.current(role) for role in ("striker", "keeper")}
+    seeds = [c.eval_seed + FINAL_SEED_OFFSET + i for i in range(c.final_eval_duels)]
+    if path.exists():  # kept while it is of these finals: a run grown by more phases may have others
+        saved = json.loads(path.read_text())
+        if saved.get("finals") == {r: m.id for r, m in finals.items()} and saved.get("seeds") == [seeds[0], seeds[-1]]:
+            return saved
     starts = {role: run.league.get(f"{role}-0") for role in ("striker", "keeper")}
 
     def side(role: str, baselines: tuple[str, ...]) -> list:
@@ -97,7 +100,6 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
         return learned + [run.league.get(n) for n in baselines]
 
     strikers, keepers = side("striker", c.baseline_strikers), side("keeper", c.baseline_keepers)
-    seeds = [c.eval_seed + FINAL_SEED_OFFSET + i for i in range(c.final_eval_duels)]
     pairs = [(s, k) for s in strikers for k in keepers]
     chunks = _played_pairings(run, pairs, seeds, progress)
     table, goals_of = [], {}
