@@ -1,5 +1,5 @@
 seed: 0
-phases: 8
+phases: 12
 first_role: keeper
 duels_per_phase: 200
 batch_duels: 20
