@@ -257,6 +257,29 @@ def test_a_shipped_keeper_is_fine_tuned_with_the_runs_step_size_in_its_own_state
     assert keeper.settings.state == shipped.settings.state and keeper.table.states() == shipped.table.states()
 
 
+def test_a_shipped_keeper_learned_fine_tunes_at_the_runs_step_floor_if_one_is_set():
+    from pydantic import ValidationError
+
+    from robosoccer.config import SelfPlayConfig
+    from robosoccer.train.selfplay import _new_learner
+
+    def keeper(**extra):
+        keeper = {"learner": "keeper_learned", "init": "shipped", **extra}
+        return _new_learner(SelfPlayConfig(keeper=keeper, env={"reward_profile": "sparse"}), "keeper").agent
+
+    own, faster = keeper(), keeper(learned_step=0.1)
+    assert own.table.min_alpha == own.settings.min_alpha != 0.1
+    assert faster.table.min_alpha == faster.settings.min_alpha == 0.1
+    assert np.array_equal(faster.table.q, own.table.q) and faster.settings.state == own.settings.state
+    *state, action = np.unravel_index(np.argmax(faster.table.visits), faster.table.visits.shape)
+    before = faster.table.q[(*state, action)]  # the entry with the most visits moves by the floor
+    faster.table.update(tuple(state), int(action), 1.0, None, None)
+    assert faster.table.visits[(*state, action)] > 100
+    assert faster.table.q[(*state, action)] == pytest.approx(before + 0.1 * (1.0 - before))
+    with pytest.raises(ValidationError):
+        SelfPlayConfig(keeper={"learner": "keeper_learned", "learned_step": 0})
+
+
 @pytest.mark.slow
 @SHARED_RUN
 def test_the_same_seed_gives_the_same_league_in_process_on_two_workers_and_on_ray(tmp_path, two_worker_run):

@@ -63,6 +63,12 @@ class SelfPlayKeeperConfig(StrictModel):
     learned: LearnedKeeperConfig = Field(
         LearnedKeeperConfig(), description="keeper_learned's settings when it starts untrained (a file keeps its own)"
     )
+    learned_step: float | None = Field(
+        None,
+        gt=0,
+        le=1,
+        description="keeper_learned's step floor (min_alpha) while fine-tuning a file; default: the file's own",
+    )
 
 
 class SelfPlayConfig(SkillDuelModel):
