@@ -100,6 +100,12 @@ class LearnedKeeper:
         if self.learning and rng.random() < s.explore_wait_share:
             self._wait_until_s = float(rng.uniform(0.0, s.explore_wait_max_s))
 
+    def set_step_floor(self, step: float) -> None:
+        """Fine-tune at another floor: the values are means over thousands of drills, so at a trained
+        table's floor a few hundred duels hardly move them (docs/selfplay.md)."""
+        self.settings = self.settings.model_copy(update={"min_alpha": step})
+        self.table.min_alpha = step
+
     def epsilon(self) -> float:
         s = self.settings
         done = min(1.0, self.episodes / s.epsilon_decay_episodes)

@@ -98,15 +98,8 @@ def _new_learner(config: SelfPlayConfig, role: str) -> BatchLearner:
     if isinstance(learner.agent, QKeeper):
         fine_tune(learner.agent, config.keeper.q)
     if isinstance(learner.agent, LearnedKeeper) and config.keeper.learned_step is not None:
-        fine_tune_learned(learner.agent, config.keeper.learned_step)
+        learner.agent.set_step_floor(config.keeper.learned_step)
     return learner
-
-
-def fine_tune_learned(keeper: LearnedKeeper, step: float) -> None:
-    """keeper_learned's step floor: its values are means over thousands of drills, so at the file's
-    floor a few hundred duels hardly move them (docs/selfplay.md)."""
-    keeper.settings = keeper.settings.model_copy(update={"min_alpha": step})
-    keeper.table.min_alpha = step
 
 
 def fine_tune(keeper: QKeeper, settings: QLearnerConfig) -> None:
