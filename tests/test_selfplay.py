@@ -348,22 +348,29 @@ def _scalars(accumulator, run: Path, tag: str):
     return board.Scalars(tag)
 
 
-@pytest.mark.slow
-@SHARED_RUN
-def test_a_final_evaluation_stopped_midway_plays_only_the_pairings_it_had_not_finished(tmp_path, two_worker_run):
+def resumed_copy(whole: Path, out: Path):
+    """A copy of the shared small run, resumed in this process on one worker."""
     import shutil
 
     from robosoccer.config import SelfPlayConfig, load_yaml
     from robosoccer.train.backends import LocalBackend
     from robosoccer.train.selfplay import SelfPlayRun
+
+    shutil.copytree(whole, out)
+    run = SelfPlayRun(load_yaml(SMALL, SelfPlayConfig), out, LocalBackend(1))
+    run.start_or_resume()
+    return run
+
+
+@pytest.mark.slow
+@SHARED_RUN
+def test_a_final_evaluation_stopped_midway_plays_only_the_pairings_it_had_not_finished(tmp_path, two_worker_run):
     from robosoccer.train.selfplay_report import PLAYED_PAIRINGS, final_evaluation
 
     whole, _ = two_worker_run
     out = tmp_path / "run"
-    shutil.copytree(whole, out)
+    run = resumed_copy(whole, out)
     (out / "final_evaluation.json").unlink()
-    run = SelfPlayRun(load_yaml(SMALL, SelfPlayConfig), out, LocalBackend(1))
-    run.start_or_resume()
     played = []
     plain_map = run.backend.map
 
@@ -391,18 +398,11 @@ def test_a_final_evaluation_stopped_midway_plays_only_the_pairings_it_had_not_fi
 @pytest.mark.slow
 @SHARED_RUN
 def test_a_final_evaluation_is_played_again_only_when_the_finals_are_others(tmp_path, two_worker_run):
-    import shutil
-
-    from robosoccer.config import SelfPlayConfig, load_yaml
-    from robosoccer.train.backends import LocalBackend
-    from robosoccer.train.selfplay import SelfPlayRun
     from robosoccer.train.selfplay_report import final_evaluation
 
     whole, _ = two_worker_run
     out = tmp_path / "run"
-    shutil.copytree(whole, out)
-    run = SelfPlayRun(load_yaml(SMALL, SelfPlayConfig), out, LocalBackend(1))
-    run.start_or_resume()
+    run = resumed_copy(whole, out)
     played = []
     plain_map = run.backend.map
     run.backend.map = lambda function, jobs: played.append(len(jobs)) or plain_map(function, jobs)
