@@ -27,7 +27,7 @@ from robosoccer.match import play_duel
 from robosoccer.rules.referee import GOAL
 from robosoccer.train.duel_jobs import DuelJob, _env, build_policy, learner_spec
 from robosoccer.train.runs import source_commit
-from robosoccer.train.selfplay_report import FINAL_SEED_OFFSET
+from robosoccer.train.selfplay_report import final_seeds
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
 
 
@@ -44,10 +44,9 @@ def _spec(run: Path, name: str) -> dict[str, Any]:
     return {"baseline": name}
 
 
-def _kept_out(job: tuple[str, int, str, str, bool]) -> bool:
-    run, seed, striker_name, keeper_name, waits = job
-    config = SelfPlayConfig.model_validate(yaml.safe_load((Path(run) / "config.yaml").read_text()))
-    env = _env(DuelJob(config.env.model_dump_json(), config.max_cycles, seed, {}, {}))
+def _kept_out(job: tuple[str, str, int, int, str, str, bool]) -> bool:
+    run, env_json, max_cycles, seed, striker_name, keeper_name, waits = job
+    env = _env(DuelJob(env_json, max_cycles, seed, {}, {}))  # one env per worker process
     striker = build_policy(_spec(Path(run), striker_name), env, "striker")
     keeper_class = WaitingKeeper if waits else LearnedKeeper
     keeper = keeper_class.load(Path(run) / "league" / f"{keeper_name}.npz")
@@ -68,9 +67,10 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     args = parser.parse_args()
     config = SelfPlayConfig.model_validate(yaml.safe_load((args.run / "config.yaml").read_text()))
-    seeds = [config.eval_seed + FINAL_SEED_OFFSET + i for i in range(args.duels)]
+    seeds = final_seeds(config, args.duels)
     strikers = args.strikers.split(",")
-    jobs = [(str(args.run), s, st, args.keeper, w) for st in strikers for w in (False, True) for s in seeds]
+    env = (config.env.model_dump_json(), config.max_cycles)
+    jobs = [(str(args.run), *env, s, st, args.keeper, w) for st in strikers for w in (False, True) for s in seeds]
     with ProcessPoolExecutor(args.workers) as pool:
         kept = list(pool.map(_kept_out, jobs, chunksize=10))
     print(f"{args.keeper} of {args.run} as it is and waiting until it sees a side, {args.duels} duels per")

@@ -83,12 +83,19 @@ def ratings_figure(run, path: Path) -> Path:
     return save_figure(fig, path)
 
 
+def final_seeds(config, duels: int | None = None) -> list[int]:
+    """The final evaluation's seeds (the first ``duels`` of them; all ``final_eval_duels`` by default)."""
+    return [
+        config.eval_seed + FINAL_SEED_OFFSET + i for i in range(config.final_eval_duels if duels is None else duels)
+    ]
+
+
 def final_evaluation(run, progress: bool) -> dict[str, Any]:
     """Every striker x keeper pairing of the final learners and the baselines, on held-out seeds."""
     path = run.dir / "final_evaluation.json"
     c = run.config
     finals = {role: run.current(role) for role in ("striker", "keeper")}
-    seeds = [c.eval_seed + FINAL_SEED_OFFSET + i for i in range(c.final_eval_duels)]
+    seeds = final_seeds(c)
     if path.exists():  # kept while it is of these finals: a run grown by more phases may have others
         saved = json.loads(path.read_text())
         if saved.get("finals") == {r: m.id for r, m in finals.items()} and saved.get("seeds") == [seeds[0], seeds[-1]]:
