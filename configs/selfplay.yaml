@@ -9,7 +9,7 @@ latest_share: 0.5        # share of a phase's duels against the newest opponent 
 opponent_weighting: uniform  # or pfsp: tried, no better for the keeper (docs/selfplay.md)
 eval_duels: 20           # greedy duels of a new member against each member of the other role
 eval_seed: 100000
-final_eval_duels: 200    # at the end: each role's best, its start and the baselines, every pairing
+final_eval_duels: 1000   # at the end: each role's best, its start and the baselines, every pairing (about 55 min on 2 workers; 200 could not tell keeper-3 from keeper-0)
 validation_duels: 40     # each checkpoint against the other role's baselines and start; the best is kept
 elo_k: 16
 initial_rating: 1000

@@ -415,6 +415,28 @@ def test_a_final_evaluation_is_played_again_only_when_the_finals_are_others(tmp_
     assert json.loads((out / "final_evaluation.json").read_text()) == kept
 
 
+@pytest.mark.slow
+@SHARED_RUN
+def test_a_finished_run_takes_a_larger_final_evaluation_on_seeds_that_extend_the_old(tmp_path, two_worker_run):
+    from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train.runs import RunDirError
+    from robosoccer.train.selfplay_files import claim_run_dir
+    from robosoccer.train.selfplay_report import final_evaluation
+
+    whole, _ = two_worker_run
+    out = tmp_path / "run"
+    run = resumed_copy(whole, out)
+    kept = json.loads((whole / "final_evaluation.json").read_text())
+    larger = load_yaml(SMALL, SelfPlayConfig).model_copy(update={"final_eval_duels": 4})
+    claim_run_dir(larger, out)  # not refused: the phases played are the same
+    run.config = larger
+    result = final_evaluation(run, progress=False)
+    assert result["seeds"][1] == kept["seeds"][1] + 2 and result["seeds"][0] == kept["seeds"][0]
+    assert [p["duels"] for p in result["pairings"]] == [4] * len(kept["pairings"])
+    with pytest.raises(RunDirError, match="another config"):
+        claim_run_dir(larger.model_copy(update={"duels_per_phase": 2 * larger.duels_per_phase}), out)
+
+
 def test_a_run_directory_of_another_config_is_refused(tmp_path):
     from robosoccer.cli import main
 

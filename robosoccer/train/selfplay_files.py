@@ -75,7 +75,8 @@ class Logs:
 
 
 def claim_run_dir(config: SelfPlayConfig, out: str | Path) -> Path:
-    """``out`` for this config: refused if it holds a run of another config (``phases`` may grow)."""
+    """``out`` for this config: refused if it holds a run of another config. ``phases`` may grow and
+    ``final_eval_duels`` change: neither changes the phases already played."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     path = out / "config.yaml"
@@ -86,7 +87,8 @@ def claim_run_dir(config: SelfPlayConfig, out: str | Path) -> Path:
             theirs = SelfPlayConfig.model_validate(saved).model_dump(mode="json")  # added settings: defaults
         except (yaml.YAMLError, ValueError):
             theirs = None
-        if theirs is None or {**theirs, "phases": 0} != {**mine, "phases": 0}:
+        free = {"phases": 0, "final_eval_duels": 0}  # the settings a run directory lets change
+        if theirs is None or {**theirs, **free} != {**mine, **free}:
             raise RunDirError(
                 f"{out} holds a self-play run with another config: pick a new --out directory or delete it"
             )
