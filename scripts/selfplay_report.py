@@ -7,7 +7,10 @@ issue's three checks (met or not, from the figures).
         --commit 4aa5c1d
 
 ``--commit`` is the commit the run's code was (the run directory does not record it); the report also
-names the commit that wrote it.
+names the commit that wrote it. ``--seen-duels N``: the final evaluation was made larger after its first
+N duels a pairing had been seen (``final_eval_duels`` raised on the finished run); the report then shows
+each final-against-start comparison on those N seeds and on the later seeds alone, the second a test on
+seeds nobody had looked at.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from pathlib import Path
 import yaml
 
 from robosoccer.train.runs import source_commit
+from robosoccer.train.selfplay_report import final_against_start, goals_by_pairing
 from robosoccer.train.stats import wilson_interval
 
 COPIED = (
@@ -78,18 +82,52 @@ def checks(result: dict, state: dict) -> list[str]:
     return lines
 
 
+def seen_and_unseen(result: dict, seen: int) -> list[str]:
+    """Each final-against-start comparison on the first ``seen`` seeds and on the rest alone."""
+    goals_of = goals_by_pairing(result)
+    starts = {"striker": "striker-0", "keeper": "keeper-0"}
+    total = result["pairings"][0]["duels"]
+    lines = [
+        f"The final evaluation first had {seen} duels a pairing; it was made larger after those had been "
+        f"seen. Each comparison on those {seen} seeds and on the {total - seen} later ones alone (a test on "
+        "seeds nobody had looked at):",
+        "",
+        "| role | final | start | opponent | seeds | final won | start won | only final / only start | McNemar p |",
+        "|---|---|---|---|---|---:|---:|---|---:|",
+    ]
+    spans = ((f"first {seen}", slice(0, seen)), (f"later {total - seen}", slice(seen, None)))
+    for name, span in spans:
+        for c in final_against_start(goals_of, result["finals"], starts, span):
+            lines.append(
+                f"| {c['role']} | {c['final']} | {c['start']} | {c['opponent']} | {name} | {c['final_won']} | "
+                f"{c['start_won']} | {c['only_final']} / {c['only_start']} | {c['mcnemar_p']:.3g} |"
+            )
+    return lines
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--run", type=Path, default=Path("runs/selfplay"))
     parser.add_argument("--out", type=Path, default=Path("reports/selfplay"))
     parser.add_argument("--command", required=True, help="the command that made the run")
     parser.add_argument("--commit", required=True, help="the commit the run's code was")
+    parser.add_argument(
+        "--seen-duels",
+        type=int,
+        help="the final evaluation's duels a pairing when first seen, before it was made larger",
+    )
     args = parser.parse_args(argv)
     missing = [name for name in COPIED if not (args.run / name).exists()]
     if missing:
         parser.error(f"{args.run} lacks {', '.join(missing)}: has the run finished its final evaluation?")
     state = json.loads((args.run / "state.json").read_text())
     result = json.loads((args.run / "final_evaluation.json").read_text())
+    if args.seen_duels is not None:
+        total = result["pairings"][0]["duels"]
+        if not 0 < args.seen_duels < total:
+            parser.error(f"--seen-duels must lie between 0 and the final evaluation's {total} duels a pairing")
+        if "goals_by_duel" not in result["pairings"][0]:
+            parser.error(f"{args.run}/final_evaluation.json holds no duel-by-duel goals (made before they were kept)")
     config = yaml.safe_load((args.run / "config.yaml").read_text())
     with (args.run / "episodes.csv").open() as handle:
         duels = sum(1 for _ in csv.DictReader(handle))
@@ -115,6 +153,7 @@ def main(argv: list[str] | None = None) -> int:
         "",
         (args.run / "final_evaluation.md").read_text().strip(),
         "",
+        *([*seen_and_unseen(result, args.seen_duels), ""] if args.seen_duels is not None else []),
         "## The league",
         "",
         "![ratings](ratings.png)",

@@ -418,11 +418,17 @@ def test_a_final_evaluation_is_played_again_only_when_the_finals_are_others(tmp_
 @pytest.mark.slow
 @SHARED_RUN
 def test_a_finished_run_takes_a_larger_final_evaluation_on_seeds_that_extend_the_old(tmp_path, two_worker_run):
+    import importlib.util
+
     from robosoccer.config import SelfPlayConfig, load_yaml
     from robosoccer.train.runs import RunDirError
     from robosoccer.train.selfplay_files import claim_run_dir
-    from robosoccer.train.selfplay_report import final_evaluation
+    from robosoccer.train.selfplay_report import final_against_start, final_evaluation, goals_by_pairing
 
+    spec = importlib.util.spec_from_file_location("selfplay_report_script", REPO / "scripts" / "selfplay_report.py")
+    assert spec is not None and spec.loader is not None
+    selfplay_report_script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(selfplay_report_script)
     whole, _ = two_worker_run
     out = tmp_path / "run"
     run = resumed_copy(whole, out)
@@ -433,6 +439,19 @@ def test_a_finished_run_takes_a_larger_final_evaluation_on_seeds_that_extend_the
     result = final_evaluation(run, progress=False)
     assert result["seeds"][1] == kept["seeds"][1] + 2 and result["seeds"][0] == kept["seeds"][0]
     assert [p["duels"] for p in result["pairings"]] == [4] * len(kept["pairings"])
+    goals_of = goals_by_pairing(result)
+    starts = {"striker": "striker-0", "keeper": "keeper-0"}
+    assert final_against_start(goals_of, result["finals"], starts) == result["final_against_start"]
+    # its first duels are the smaller evaluation's, duel for duel
+    assert final_against_start(goals_of, result["finals"], starts, slice(0, 2)) == kept["final_against_start"]
+    assert {k: g[:2] for k, g in goals_of.items()} == goals_by_pairing(kept)
+    report = tmp_path / "report"
+    command = ["--run", str(out), "--out", str(report), "--command", "selfplay", "--commit", "abc1234"]
+    assert selfplay_report_script.main([*command, "--seen-duels", "2"]) == 0
+    text = (report / "report.md").read_text()
+    assert "| first 2 |" in text and "| later 2 |" in text
+    with pytest.raises(SystemExit):
+        selfplay_report_script.main([*command, "--seen-duels", "4"])  # nothing later to test on
     with pytest.raises(RunDirError, match="another config"):
         claim_run_dir(larger.model_copy(update={"duels_per_phase": 2 * larger.duels_per_phase}), out)
 

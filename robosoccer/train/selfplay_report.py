@@ -127,33 +127,12 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
                 "goal_rate": goals / len(chunk),
                 "interval": [low, high],
                 "outcomes": outcomes,
+                "goals_by_duel": "".join("1" if g else "0" for g in goals_of[striker.id, keeper.id]),
             }
         )
-    comparisons = []
-    for role, opponents in (("striker", keepers), ("keeper", strikers)):
-        final, start = finals[role].id, starts[role].id
-        for opponent in opponents:
-            if opponent.id in (finals[OTHER[role]].id,) and opponent.id != starts[OTHER[role]].id:
-                continue  # against the fixed baselines and the other role's start
-            won = {
-                me: [g if role == "striker" else not g for g in goals_of[_pairing(role, me, opponent.id)]]
-                for me in (final, start)
-            }
-            only_final = sum(a and not b for a, b in zip(won[final], won[start], strict=True))
-            only_start = sum(b and not a for a, b in zip(won[final], won[start], strict=True))
-            comparisons.append(
-                {
-                    "role": role,
-                    "final": final,
-                    "start": start,
-                    "opponent": opponent.id,
-                    "final_won": sum(won[final]),
-                    "start_won": sum(won[start]),
-                    "only_final": only_final,
-                    "only_start": only_start,
-                    "mcnemar_p": mcnemar_exact_p(only_final, only_start),
-                }
-            )
+    comparisons = final_against_start(
+        goals_of, {r: m.id for r, m in finals.items()}, {r: m.id for r, m in starts.items()}
+    )
     result = {
         "seeds": [seeds[0], seeds[-1]],
         "finals": {role: m.id for role, m in finals.items()},
@@ -163,6 +142,50 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
     write_atomically(path, (json.dumps(result, indent=2) + "\n").encode())
     (run.dir / PLAYED_PAIRINGS).unlink(missing_ok=True)
     return result
+
+
+def goals_by_pairing(result: dict[str, Any]) -> dict[tuple[str, str], list[bool]]:
+    """Each pairing's goals duel by duel, in seed order, from a final evaluation's ``goals_by_duel``."""
+    return {(p["striker"], p["keeper"]): [c == "1" for c in p["goals_by_duel"]] for p in result["pairings"]}
+
+
+def final_against_start(
+    goals_of: dict[tuple[str, str], list[bool]],
+    finals: dict[str, str],
+    starts: dict[str, str],
+    duels: slice = slice(None),
+) -> list[dict[str, Any]]:
+    """Each role's final checkpoint against its start on the same seeds (the ``duels`` of them), against
+    every opponent both played but the other role's final (unless that is its start): McNemar's exact
+    test on the duels only one of the two won."""
+    comparisons = []
+    for role in ("striker", "keeper"):
+        final, start = finals[role], starts[role]
+        mine = 0 if role == "striker" else 1
+        opponents = [pair[1 - mine] for pair in goals_of if pair[mine] == final]
+        for opponent in opponents:
+            if opponent == finals[OTHER[role]] and opponent != starts[OTHER[role]]:
+                continue  # against the fixed baselines and the other role's start
+            won = {
+                me: [g if role == "striker" else not g for g in goals_of[_pairing(role, me, opponent)][duels]]
+                for me in (final, start)
+            }
+            only_final = sum(a and not b for a, b in zip(won[final], won[start], strict=True))
+            only_start = sum(b and not a for a, b in zip(won[final], won[start], strict=True))
+            comparisons.append(
+                {
+                    "role": role,
+                    "final": final,
+                    "start": start,
+                    "opponent": opponent,
+                    "final_won": sum(won[final]),
+                    "start_won": sum(won[start]),
+                    "only_final": only_final,
+                    "only_start": only_start,
+                    "mcnemar_p": mcnemar_exact_p(only_final, only_start),
+                }
+            )
+    return comparisons
 
 
 def _played_pairings(run, pairs: list, seeds: list[int], progress: bool) -> dict[tuple[str, str], list[dict]]:
