@@ -417,10 +417,13 @@ def test_a_final_evaluation_is_played_again_only_when_the_finals_are_others(tmp_
 
 @pytest.mark.slow
 @SHARED_RUN
-def test_a_finished_run_takes_a_larger_final_evaluation_on_seeds_that_extend_the_old(tmp_path, two_worker_run):
+def test_a_finished_run_takes_a_larger_final_evaluation_on_seeds_that_extend_the_old(
+    tmp_path, two_worker_run, monkeypatch
+):
     import importlib.util
 
     from robosoccer.config import SelfPlayConfig, load_yaml
+    from robosoccer.train import selfplay_report
     from robosoccer.train.runs import RunDirError
     from robosoccer.train.selfplay_files import claim_run_dir
     from robosoccer.train.selfplay_report import final_against_start, final_evaluation, goals_by_pairing
@@ -436,7 +439,12 @@ def test_a_finished_run_takes_a_larger_final_evaluation_on_seeds_that_extend_the
     larger = load_yaml(SMALL, SelfPlayConfig).model_copy(update={"final_eval_duels": 4})
     claim_run_dir(larger, out)  # not refused: the phases played are the same
     run.config = larger
+    monkeypatch.setattr(selfplay_report, "PROGRESS_BLOCK", 3)  # each pairing handed out as 3 duels, then 1
+    blocks = []
+    plain_map = run.backend.map
+    run.backend.map = lambda function, jobs: blocks.append(len(jobs)) or plain_map(function, jobs)
     result = final_evaluation(run, progress=False)
+    assert blocks == [3, 1] * len(kept["pairings"])
     assert result["seeds"][1] == kept["seeds"][1] + 2 and result["seeds"][0] == kept["seeds"][0]
     assert [p["duels"] for p in result["pairings"]] == [4] * len(kept["pairings"])
     goals_of = goals_by_pairing(result)

@@ -26,6 +26,7 @@ ROLE_COLOURS = {"striker": "#1f5fbf", "keeper": "#c0309a"}  # the robots' team c
 FINAL_SEED_OFFSET = 1_000_000  # the final evaluation's seeds lie apart from the phases' evaluation seeds
 OTHER = {"striker": "keeper", "keeper": "striker"}
 PLAYED_PAIRINGS = "final_evaluation_pairings.jsonl"  # the final evaluation's pairings as they end (resuming)
+PROGRESS_BLOCK = 100  # duels handed to the workers at a time: the bar moves every 100, at ~1% idle tail
 
 
 def _pairing(role: str, me: str, opponent: str) -> tuple[str, str]:
@@ -210,7 +211,11 @@ def _played_pairings(run, pairs: list, seeds: list[int], progress: bool) -> dict
     bar.set_description("final evaluation")
     for striker, keeper in missing:
         jobs = [run._job(seed, run.member_spec(striker), run.member_spec(keeper)) for seed in seeds]
-        results = [{"goal": bool(r["goal"]), "outcome": r["outcome"]} for r in run.backend.map(run_duel_job, jobs)]
+        results = []
+        for first in range(0, len(jobs), PROGRESS_BLOCK):  # blocks, so the bar moves within a pairing
+            block = run.backend.map(run_duel_job, jobs[first : first + PROGRESS_BLOCK])
+            results += [{"goal": bool(r["goal"]), "outcome": r["outcome"]} for r in block]
+            bar.update(len(block))
         played[striker.id, keeper.id] = results
         entry = {
             "striker": striker.id,
@@ -220,7 +225,6 @@ def _played_pairings(run, pairs: list, seeds: list[int], progress: bool) -> dict
         }
         with log.open("a") as handle:
             handle.write(json.dumps(entry) + "\n")
-        bar.update(len(seeds))
     bar.close()
     return played
 
