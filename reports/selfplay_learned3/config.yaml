@@ -7,7 +7,7 @@ latest_share: 0.5
 opponent_weighting: uniform
 eval_duels: 20
 eval_seed: 100000
-final_eval_duels: 200
+final_eval_duels: 1000
 validation_duels: 40
 validation_seed: 200000
 best_rule: every_opponent
@@ -130,6 +130,7 @@ keeper:
       fit_window_s: 1.0
       fit_speed_window_s: 0.4
       fit_weights: equal
+  learned_step: null
 env:
   action_mode: skill
   kick_controller: learned
