@@ -85,7 +85,7 @@ def checks(result: dict, state: dict) -> list[str]:
 def seen_and_unseen(result: dict, seen: int) -> list[str]:
     """Each final-against-start comparison on the first ``seen`` seeds and on the rest alone."""
     goals_of = goals_by_pairing(result)
-    starts = {"striker": "striker-0", "keeper": "keeper-0"}
+    starts = {c["role"]: c["start"] for c in result["final_against_start"]}  # as the evaluation named them
     total = result["pairings"][0]["duels"]
     lines = [
         f"The final evaluation first had {seen} duels a pairing; it was made larger after those had been "

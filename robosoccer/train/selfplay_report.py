@@ -131,14 +131,12 @@ def final_evaluation(run, progress: bool) -> dict[str, Any]:
                 "goals_by_duel": "".join("1" if g else "0" for g in goals_of[striker.id, keeper.id]),
             }
         )
-    comparisons = final_against_start(
-        goals_of, {r: m.id for r, m in finals.items()}, {r: m.id for r, m in starts.items()}
-    )
+    final_ids = {role: m.id for role, m in finals.items()}
     result = {
         "seeds": [seeds[0], seeds[-1]],
-        "finals": {role: m.id for role, m in finals.items()},
+        "finals": final_ids,
         "pairings": table,
-        "final_against_start": comparisons,
+        "final_against_start": final_against_start(goals_of, final_ids, {r: m.id for r, m in starts.items()}),
     }
     write_atomically(path, (json.dumps(result, indent=2) + "\n").encode())
     (run.dir / PLAYED_PAIRINGS).unlink(missing_ok=True)
