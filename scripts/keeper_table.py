@@ -21,6 +21,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from robosoccer.agents.keeper_learned import LearnedKeeper  # noqa: E402
+from robosoccer.errors import RobosoccerError  # noqa: E402
 from robosoccer.learning.discretise import Buckets  # noqa: E402
 from robosoccer.spec import KEEPER_ACTIONS  # noqa: E402
 
@@ -62,7 +63,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--impact", help="only this impact bucket, as labelled (e.g. 0.2-0.32)")
     parser.add_argument("--time", help="only this time bucket, as labelled (e.g. 0.3-0.55)")
     args = parser.parse_args(argv)
-    keeper = LearnedKeeper.load(args.policy)
+    try:
+        keeper = LearnedKeeper.load(args.policy)
+    except RobosoccerError as error:  # a missing or damaged file, or another policy's: one line, no trace
+        print(f"keeper_table: {error}", file=sys.stderr)
+        return 2
     lines = table_lines(keeper, args.posture, args.impact, args.time)
     if not lines:
         print(f"no visited state of posture {args.posture!r} matches", file=sys.stderr)

@@ -40,3 +40,10 @@ def test_the_script_prints_the_shipped_table_and_refuses_a_bucket_it_does_not_ha
     missing = run("--impact", "9-10")
     assert missing.returncode == 1
     assert "no visited state" in missing.stderr
+
+
+def test_another_policys_file_is_refused_in_one_line():
+    refused = run("--policy", "policies/keeper_q.npz")
+    assert refused.returncode == 2
+    assert refused.stderr.strip().count("\n") == 0
+    assert "a card for policy 'keeper_q', expected 'keeper_learned'" in refused.stderr
