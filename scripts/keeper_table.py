@@ -22,10 +22,9 @@ sys.path.insert(0, str(REPO))
 
 from robosoccer.agents.keeper_learned import LearnedKeeper  # noqa: E402
 from robosoccer.errors import RobosoccerError  # noqa: E402
-from robosoccer.learning.discretise import Buckets  # noqa: E402
+from robosoccer.learning.discretise import POSTURE_INDEX, Buckets  # noqa: E402
 from robosoccer.spec import KEEPER_ACTIONS  # noqa: E402
 
-POSTURES = ("standing", "lying_left", "lying_right", "lying_otherwise")  # the state's first index
 NOT_COMING = {0: "not tracked", 1: "not coming"}  # the time index when the impact bucket is the last
 
 
@@ -41,7 +40,7 @@ def table_lines(keeper: LearnedKeeper, posture: str, impact: str | None = None, 
     table, discretiser = keeper.table, keeper.discretiser
     impacts = bucket_labels(discretiser.impact, "no impact point")
     times = bucket_labels(discretiser.time, "stops first")
-    side = POSTURES.index(posture)
+    side = POSTURE_INDEX[posture]  # lying_back and lying_front share one index
     lines = []
     for i, impact_label in enumerate(impacts):
         for t in range(table.shape[2]):
@@ -59,7 +58,7 @@ def table_lines(keeper: LearnedKeeper, posture: str, impact: str | None = None, 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--policy", type=Path, default=REPO / "policies" / "keeper_learned.npz")
-    parser.add_argument("--posture", choices=POSTURES, default="standing")
+    parser.add_argument("--posture", choices=list(POSTURE_INDEX), default="standing")
     parser.add_argument("--impact", help="only this impact bucket, as labelled (e.g. 0.2-0.32)")
     parser.add_argument("--time", help="only this time bucket, as labelled (e.g. 0.3-0.55)")
     args = parser.parse_args(argv)
