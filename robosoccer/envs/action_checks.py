@@ -4,6 +4,7 @@ are then clipped to their Box."""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -36,7 +37,7 @@ class BoxCheck:
             raise InvalidActionError(f"action for {agent!r} has dtype {array.dtype}, expected a float dtype (float32)")
         if array.shape != space.shape:
             raise InvalidActionError(f"action for {agent!r} has shape {array.shape}, expected {space.shape}")
-        if not np.logical_and.reduce(np.isfinite(array), axis=None):  # ndarray.all() has a Python wrapper
+        if not all(map(math.isfinite, array.ravel().tolist())):  # on floats: half of numpy's reduce's cost
             bad = np.flatnonzero(~np.isfinite(array)).tolist()
             raise InvalidActionError(
                 f"action for {agent!r} has non-finite values at indices {bad}, expected finite values in "

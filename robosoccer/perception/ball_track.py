@@ -11,11 +11,10 @@ paper writes it for the keeper's own line, line_x = 0, with its sign convention 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 
-@dataclass(frozen=True)
-class Sighting:
+class Sighting(NamedTuple):
     """The ball seen at ``time_s``: horizontal distance (m) and bearing (rad, left positive)."""
 
     time_s: float
@@ -27,8 +26,7 @@ class Sighting:
         return self.distance_m * math.cos(self.angle_rad), self.distance_m * math.sin(self.angle_rad)
 
 
-@dataclass(frozen=True)
-class BallTrack:
+class BallTrack(NamedTuple):
     speed_mps: float
     velocity_xy: tuple[float, float]
     approaching: bool  # moving towards the keeper's line

@@ -10,8 +10,7 @@ a shorter one reacts faster); the impact point is where that path crosses the go
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -25,14 +24,12 @@ from robosoccer.sim.nao_sensors import TorsoState
 HISTORY_S = 2.0  # sightings older than this are forgotten
 
 
-@dataclass(frozen=True)
-class Seen:
+class Seen(NamedTuple):
     time_s: float
     xy: tuple[float, float]  # field frame
 
 
-@dataclass(frozen=True)
-class BallEstimate:
+class BallEstimate(NamedTuple):
     """What the keeper believes about the ball (field frame, metres and seconds)."""
 
     seen: bool  # the latest sample found the ball

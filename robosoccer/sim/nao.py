@@ -255,7 +255,7 @@ class Nao(NaoSensors):
         q = np.asarray(targets_rad, dtype=np.float64)
         if q.shape != (NUM_ACTUATED,):
             raise ValueError(f"targets_rad has shape {q.shape}, expected ({NUM_ACTUATED},)")
-        if not np.logical_and.reduce(np.isfinite(q)):  # ndarray.all() goes through a Python wrapper
+        if not all(map(math.isfinite, q.tolist())):  # on floats: half of numpy's reduce's cost
             raise ValueError(f"targets_rad must be finite, got {q}")
         q = np.minimum(np.maximum(q, ACTUATED_LOWER_RAD), ACTUATED_UPPER_RAD)  # np.clip, without its wrapper's cost
         targets = [*q.tolist(), float(q[self._coupled_source])]

@@ -8,8 +8,7 @@ declared below; keeping the readings here keeps building and driving the body ap
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -18,8 +17,7 @@ from robosoccer import exact
 GRAVITY_WORLD_MPS2 = (0.0, 0.0, -9.81)
 
 
-@dataclass(frozen=True, slots=True)
-class TorsoState:
+class TorsoState(NamedTuple):
     """The torso at one instant, from one pose read and one velocity read (``Nao.torso_state``): what the
     env's sensors need after a control step, so each robot is read twice per step instead of about nine times."""
 
