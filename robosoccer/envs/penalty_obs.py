@@ -50,13 +50,11 @@ BallReading = tuple[tuple[float, float, float], tuple[float, float, float]]  # p
 def sense(scene: PenaltyScene, ball: BallReading | None = None) -> Sensed:
     """``ball``: the ball as the caller read it after the last physics step, if it did."""
     position, velocity = ball or (scene.ball.position_tuple(), scene.ball.velocity_tuple())
-    # one contact query for both robots' feet: every (body, link) that touches the ground
-    touching = {(c[2], c[4]) for c in scene.client.getContactPoints(bodyA=scene.field.ground_id)}
     return Sensed(
         position,
         velocity,
         {name: robot.torso_state() for name, robot in scene.robots.items()},
-        {name: robot.feet_among(touching) for name, robot in scene.robots.items()},
+        {name: robot.foot_contacts() for name, robot in scene.robots.items()},
     )
 
 

@@ -177,8 +177,13 @@ class NaoSensors:
         return self.client.getContactPoints(bodyA=self.body_id, bodyB=self.ground_id)
 
     def foot_contacts(self) -> tuple[bool, bool]:
-        """Whether the left and the right foot touch the ground (contacts of the last physics step)."""
-        return self.feet_among({(self.body_id, c[3]) for c in self._ground_contacts()})
+        """Whether the left and the right foot touch the ground (contacts of the last physics step).
+
+        One query per foot, each returning only that foot's points: building PyBullet's tuples for the
+        ground's whole list (both robots and the ball, some thirty points) cost twice as much."""
+        query, body, ground = self.client.getContactPoints, self.body_id, self.ground_id
+        left, right = self._foot_indices
+        return bool(query(body, ground, left)), bool(query(body, ground, right))
 
     def feet_among(self, touching: set[tuple[int, int]]) -> tuple[bool, bool]:
         """Whether the left and the right foot are among ``touching``, (body id, link index) pairs."""
