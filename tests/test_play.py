@@ -153,7 +153,7 @@ def _bad_inputs(tmp: Path) -> list[tuple[list[str], str]]:
         (["experiment", "kick_compare", "--set", "powers=[0.5,1.5]"], "powers must each lie in [0, 1]"),
         (["experiment", "kick_compare", "--trials", "0"], "expected a positive integer, got 0"),
         (["train", "kick_ps", "--config", str(REPO / "configs" / "kick_ps.yaml"), "--episodes", "5"], "no episode"),
-        (["train", "keeper", "--config", str(REPO / "configs" / "kick_q.yaml")], "Extra inputs are not permitted"),
+        (["train", "keeper", "--config", str(REPO / "configs" / "kick_q.yaml")], "env.ball_spot: no such key"),
         (["train", "keeper"], "the following arguments are required: --config"),
         (["selfplay", "--config", small, "--out", str(tmp / "other_run")], "another config"),
         (["experiment", "rspso2020", "--config", str(tmp / "missing.yaml")], "cannot read config"),
@@ -183,7 +183,7 @@ def test_bad_config_names_the_key(tmp_path, capsys):
     for text, message in (
         ("duels: 0\n", "duels: Input should be greater than or equal to 1"),  # out of range
         ("duels: many\n", "duels: Input should be a valid integer"),  # a wrong type
-        ("env:\n  max_cycle: 3\n", "env.max_cycle: Extra inputs are not permitted"),
+        ("env:\n  max_cycle: 3\n", "env.max_cycle: no such key; did you mean env.max_cycles?"),
     ):  # unknown
         config.write_text(text)
         assert main(["play", "--config", str(config)]) == 2
@@ -250,7 +250,7 @@ def test_set_overrides_any_config_value_and_names_a_bad_key(tmp_path, capsys):
     assert (config.episodes, config.q.alpha, config.env.perception.mode) == (7, 0.25, "noisy")
     assert apply_overrides({"a": {"b": 1}}, ["a.c=[1, 2]"]) == {"a": {"b": 1, "c": [1, 2]}}
     for override, message in (
-        ("q.alpah=1", "q.alpah: Extra inputs"),
+        ("q.alpah=1", "q.alpah: no such key; did you mean q.alpha?"),
         ("episodes=0", "episodes: Input should be"),
         ("episodes", "expected key.path=value"),
         ("episodes.x=1", "episodes is a value"),
@@ -273,3 +273,31 @@ def test_set_overrides_any_config_value_and_names_a_bad_key(tmp_path, capsys):
         error = capsys.readouterr().err
         assert error.count("\n") == 1 and message in error, error
     assert not (tmp_path / "r").exists()
+
+
+def test_an_unknown_key_is_answered_with_the_keys_its_section_has():
+    from robosoccer.config import ConfigError, MatchConfig, load_yaml
+
+    def message(override: str) -> str:
+        with pytest.raises(ConfigError) as caught:
+            load_yaml(None, MatchConfig, [override])
+        return str(caught.value)
+
+    # a key put in the wrong section: the section it belongs to
+    assert message("physics.link_damping=0.1") == (
+        "--set: physics: no such key; did you mean env.physics? (the top level takes striker, keeper, duels, seed, env)"
+    )
+    # a misspelt key: the nearest one, and every key of its section
+    wrong = message("env.physics.carpet_decel=0.3")
+    assert wrong.startswith(
+        "--set: env.physics.carpet_decel: no such key; did you mean env.physics.carpet_deceleration_mps2?"
+    )
+    assert "(env.physics takes carpet_deceleration_mps2, ball_carpet_friction," in wrong
+    # nothing like it anywhere: only the keys there are
+    assert message("nonsense=1") == (
+        "--set: nonsense: no such key (the top level takes striker, keeper, duels, seed, env)"
+    )
+    # a range's keys
+    assert message("env.start.keeper_y_m={low: 0, high: 0.1, mid: 0}") == (
+        "--set: env.start.keeper_y_m.mid: no such key (env.start.keeper_y_m takes low, high)"
+    )

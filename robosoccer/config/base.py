@@ -7,6 +7,9 @@ data before validation, and pydantic's error becomes one line naming the key pat
 from __future__ import annotations
 
 import copy
+import difflib
+import types
+import typing
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TypeVar
@@ -45,20 +48,73 @@ class Range(StrictModel):
         return cls(low=low, high=high)
 
 
-def _format_validation_error(error: ValidationError, source: str) -> str:
+def _section_model(annotation: Any) -> type[BaseModel] | None:
+    """The settings model a field holds, looking through ``X | None`` and ``Annotated``; None for a
+    value, a list or a mapping."""
+    if isinstance(annotation, type):
+        return annotation if issubclass(annotation, BaseModel) else None
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType, typing.Annotated):
+        for argument in typing.get_args(annotation):
+            found = _section_model(argument)
+            if found is not None:
+                return found
+    return None
+
+
+def _model_at(model: type[BaseModel], loc: Sequence[Any]) -> type[BaseModel] | None:
+    """The section model at key path ``loc`` under ``model``, or None if the path leaves the models."""
+    for part in loc:
+        field = model.model_fields.get(part) if isinstance(part, str) else None
+        section = _section_model(field.annotation) if field is not None else None
+        if section is None:
+            return None
+        model = section
+    return model
+
+
+def _paths_of(model: type[BaseModel], key: str, depth: int = 3) -> list[str]:
+    """Every key path under ``model`` (at most ``depth`` sections down) that ends in ``key``."""
+    found = []
+    for name, field in model.model_fields.items():
+        if name == key:
+            found.append(name)
+        section = _section_model(field.annotation)
+        if section is not None and depth > 1:
+            found += [f"{name}.{below}" for below in _paths_of(section, key, depth - 1)]
+    return found
+
+
+def _unknown_key(model: type[BaseModel], loc: Sequence[Any]) -> str:
+    """What to say about a key its section does not have: which keys it has, and the likely one meant."""
+    parent, key = loc[:-1], str(loc[-1])
+    section = _model_at(model, parent)
+    if section is None:
+        return "no such key"
+    prefix = "".join(f"{part}." for part in parent)
+    names = list(section.model_fields)
+    close = difflib.get_close_matches(key, names, n=1, cutoff=0.6)
+    elsewhere = [] if close else [prefix + path for path in _paths_of(section, key)]
+    hint = f"; did you mean {prefix}{close[0]}?" if close else (f"; did you mean {elsewhere[0]}?" if elsewhere else "")
+    return f"no such key{hint} ({prefix.rstrip('.') or 'the top level'} takes {', '.join(names)})"
+
+
+def _format_validation_error(error: ValidationError, source: str, model: type[BaseModel] | None = None) -> str:
     first = error.errors()[0]
     path = ".".join(str(part) for part in first["loc"]) or "<root>"
+    if first["type"] == "extra_forbidden" and model is not None and first["loc"]:
+        return f"{source}: {path}: {_unknown_key(model, first['loc'])}"
     got = repr(first.get("input"))
     shown = f" (got {got})" if first["loc"] and len(got) <= 100 else ""  # not a whole section
     return f"{source}: {path}: {first['msg']}{shown}"
 
 
 def validate(model: type[M], data: Any, source: str = "config") -> M:
-    """Build ``model`` from plain data, turning pydantic's error into one line naming the key path."""
+    """Build ``model`` from plain data, turning pydantic's error into one line naming the key path (and,
+    for a key its section does not have, the keys it has and the one most likely meant)."""
     try:
         return model.model_validate(data if data is not None else {})
     except ValidationError as error:
-        raise ConfigError(_format_validation_error(error, source)) from None
+        raise ConfigError(_format_validation_error(error, source, model)) from None
 
 
 def _yaml_error(error: yaml.YAMLError) -> str:
