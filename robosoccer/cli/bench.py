@@ -30,7 +30,13 @@ def add_commands(commands: Commands) -> None:
         help="instead: evaluation duels per core-second of every pairing, this code against git "
         "commit REV, the same duels on both sides in turn (robosoccer.bench_ab)",
     )
-    bench.add_argument("--duels", type=int, default=10, help="with --against: duels per pairing and side")
+    bench.add_argument(
+        "--duels",
+        type=int,
+        default=40,
+        help="with --against: duels per pairing and side (default 40, about 20 minutes in all; 10 are too "
+        "few for a ratio to settle)",
+    )
     bench.set_defaults(handler=bench_command)
 
 
