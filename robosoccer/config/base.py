@@ -92,16 +92,16 @@ def _unknown_key(model: type[BaseModel], loc: Sequence[Any]) -> str:
         return "no such key"
     prefix = "".join(f"{part}." for part in parent)
     names = list(section.model_fields)
-    close = difflib.get_close_matches(key, names, n=1, cutoff=0.6)
-    elsewhere = [] if close else [prefix + path for path in _paths_of(section, key)]
-    hint = f"; did you mean {prefix}{close[0]}?" if close else (f"; did you mean {elsewhere[0]}?" if elsewhere else "")
+    meant = [prefix + name for name in difflib.get_close_matches(key, names, n=1, cutoff=0.6)]
+    meant = meant or [prefix + path for path in _paths_of(section, key)]  # a section of that name further down
+    hint = f"; did you mean {meant[0]}?" if meant else ""
     return f"no such key{hint} ({prefix.rstrip('.') or 'the top level'} takes {', '.join(names)})"
 
 
-def _format_validation_error(error: ValidationError, source: str, model: type[BaseModel] | None = None) -> str:
+def _format_validation_error(error: ValidationError, source: str, model: type[BaseModel]) -> str:
     first = error.errors()[0]
     path = ".".join(str(part) for part in first["loc"]) or "<root>"
-    if first["type"] == "extra_forbidden" and model is not None and first["loc"]:
+    if first["type"] == "extra_forbidden" and first["loc"]:
         return f"{source}: {path}: {_unknown_key(model, first['loc'])}"
     got = repr(first.get("input"))
     shown = f" (got {got})" if first["loc"] and len(got) <= 100 else ""  # not a whole section
