@@ -1,0 +1,140 @@
+"""How far keeper_learned's first informed decision is from the best one, shot by shot, under ``truth``.
+
+keeper_learned plays the on-target shots of its own training list (seed 2521, env seeds of 2520, none
+of them an evaluation shot) several times each: as it is, and with its first decision that has an impact
+point (the ball tracked and coming) replaced by each of stand_still, the dive and the strafe to the side
+of the impact, and the dive to the other side; the table plays on after it. The shots where a forced
+move keeps out what the table lets in are what any policy choosing that move could gain; the best of
+the five per shot is a per-shot oracle over first moves. A binned policy (per bucket of |impact offset|
+and speed, the move with the most saves on half the shots, tried on the other half) says how much of
+that gain the features at the decision can carry to shots they were not picked on.
+
+Run: .venv/bin/python scripts/keeper_first_move_probe.py --shots 800 --workers 2
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from robosoccer.agents.keeper_learned import LearnedKeeper
+from robosoccer.config import KeeperEvalConfig, PenaltyEnvConfig, validate
+from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.rules.shots import shot_list
+from robosoccer.sim.field import GOAL_LINE_X_M
+from robosoccer.spec import KEEPER_ACTIONS
+from robosoccer.train.drill import play_shot
+from robosoccer.train.runs import source_commit
+
+SHOT_SEED, ENV_SEED = 2521, 2520  # configs/keeper_learned_demo2.yaml's training shots and env seeds
+MOVES = ("table", "stand_still", "dive_toward", "strafe_toward", "dive_away")
+
+
+class FirstMoveForced(LearnedKeeper):
+    """keeper_learned with its first decision that has an impact point replaced by ``move``."""
+
+    move = "table"
+    features: dict[str, Any] | None = None
+
+    def reset(self, rng: np.random.Generator) -> None:
+        super().reset(rng)
+        self.features = None
+
+    def act(self, observation: np.ndarray, info: dict[str, Any]) -> int:
+        action = super().act(observation, info)  # adds the sighting to the fit
+        if self.features is not None or not info.get("deciding", False) or self.fit is None:
+            return action
+        ball = self.fit.ball(info, GOAL_LINE_X_M)
+        if not (ball.get("tracked") and ball["approaching"] and ball["impact_offset_m"] is not None):
+            return action
+        offset = ball["impact_offset_m"]
+        self.features = {"offset_m": offset, "speed_mps": ball["speed_mps"], "table": KEEPER_ACTIONS[action]}
+        if self.move == "table":
+            return action
+        toward, away = ("left", "right") if offset > 0 else ("right", "left")
+        name = {"dive_toward": f"dive_{toward}", "strafe_toward": f"strafe_{toward}", "dive_away": f"dive_{away}"}
+        self._held = None  # the table decides afresh at its next decision
+        return KEEPER_ACTIONS.index(name.get(self.move, "stand_still"))
+
+
+def play_part(args: tuple[str, int, int, int]) -> list[dict[str, Any]]:
+    policy, shots, part, parts = args
+    keeper = FirstMoveForced.load(policy)
+    assert isinstance(keeper, FirstMoveForced)  # load builds its own class
+    values = KeeperEvalConfig().env.model_dump(mode="json")
+    values["perception"]["mode"] = "truth"
+    config = validate(PenaltyEnvConfig, values)
+    env = PenaltyEnv(config, max_cycles=240)
+    rows = []
+    try:
+        for i, shot in enumerate(shot_list(SHOT_SEED, shots, config.shots)):
+            if i % parts != part or not shot.on_target:
+                continue
+            row: dict[str, Any] = {"shot": i}
+            for move in MOVES:
+                keeper.move = move
+                row[move] = play_shot(env, keeper, shot, i, ENV_SEED).outcome != "goal"
+                if move == "table":
+                    row["features"] = keeper.features
+            if row["features"] is not None:
+                rows.append(row)
+    finally:
+        env.close()
+    return rows
+
+
+def binned_gain(rows: list[dict[str, Any]], offset_m: float, speed_mps: float, seed: int) -> int:
+    """Net saves over the table of a policy that plays, per bucket, the move with most saves on the other half."""
+
+    def bucket(row: dict[str, Any]) -> tuple[int, int]:
+        f = row["features"]
+        return int(abs(f["offset_m"]) / offset_m), int(f["speed_mps"] / speed_mps)
+
+    order = np.random.default_rng(seed).permutation(len(rows))
+    halves = [[rows[i] for i in order[0::2]], [rows[i] for i in order[1::2]]]
+    net = 0
+    for picked_on, tried_on in (halves, halves[::-1]):
+        best = {}
+        for key, grouped in itertools.groupby(sorted(picked_on, key=bucket), key=bucket):
+            group = list(grouped)
+            saves = {move: sum(r[move] for r in group) for move in MOVES}
+            best[key] = max(MOVES, key=lambda move: (saves[move], move == "table"))  # ties: the table
+        net += sum(r[best.get(bucket(r), "table")] - r["table"] for r in tried_on)
+    return net
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--policy", default="policies/keeper_learned.npz")
+    parser.add_argument("--shots", type=int, default=800, help="the first N of the training list (on target played)")
+    parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--out", type=Path, help="also write the rows as JSON here")
+    args = parser.parse_args(argv)
+    jobs = [(args.policy, args.shots, part, args.workers) for part in range(args.workers)]
+    with ProcessPoolExecutor(args.workers) as pool:
+        rows = sorted(itertools.chain.from_iterable(pool.map(play_part, jobs)), key=lambda r: r["shot"])
+    if args.out:
+        args.out.write_text(json.dumps(rows))
+    print(f"at {source_commit()}: {args.policy}, the first {args.shots} training-list shots, truth perception")
+    print(
+        f"  {len(rows)} on-target shots reach an informed decision; the table keeps out {sum(r['table'] for r in rows)}"
+    )
+    for move in MOVES[1:]:
+        gains = sum(r[move] and not r["table"] for r in rows)
+        losses = sum(r["table"] and not r[move] for r in rows)
+        print(f"  {move} forced there: {gains} kept out that the table lets in, {losses} let in that it keeps out")
+    print(f"  the best of the five moves per shot keeps out {sum(any(r[m] for m in MOVES) for r in rows)}")
+    for offset_m, speed_mps in ((0.025, 0.25), (0.05, 0.25), (0.1, 0.5)):
+        gains = [binned_gain(rows, offset_m, speed_mps, seed) for seed in range(5)]
+        print(f"  a policy per {offset_m:g} m x {speed_mps:g} m/s bucket, picked on half: net {gains} on the other")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
