@@ -5,8 +5,10 @@ pairing the same duels (the same seeds; for keeper drills the same fossel2010 ev
 played by REV's code and by this code (the installed package) in turn, each in a fresh process of this
 interpreter, so the machine's slow minutes fall on both alike. A side's figure is its duels divided by
 the CPU seconds its process spent playing them (``time.process_time``, set-up and one warm-up duel left
-out). The worker uses only what both sides have (``PenaltyEnv``, ``make_policy``, ``play_duel``,
-``shot_list``), so REV may be any commit since those existed.
+out). The worker uses only what both sides have (``PenaltyEnv``, ``POLICIES``, ``make_policy``,
+``play_duel``, ``shot_list``), so REV may be any commit since those existed. A policy REV does not have
+(keeper_learned came after issue 23's commit before) is played by this code alone, its row without a
+ratio.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ from robosoccer.config import KEEPER_DRILL
 from robosoccer.errors import RobosoccerError
 
 SKILL_STRIKERS = ("striker_scripted", "rspso_striker", "striker_q")
-SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn")
+SKILL_KEEPERS = ("keeper_still", "keeper_rules", "keeper_q", "keeper_dqn", "keeper_learned")
 # The issue's targets (issue 23): duels per core-second, this code over the commit before it.
 TARGETS = {
     "rspso_striker v keeper_q": 2.5,
@@ -44,9 +46,15 @@ DUEL_MAX_CYCLES = 900
 WARM_UP_SEED = 10**6
 
 WORKER = r"""
-import json, sys, time
+import json, os, sys, time
+import robosoccer
 spec = json.loads(sys.argv[1])
-from robosoccer.agents.registry import make_policy
+package = os.path.dirname(os.path.abspath(robosoccer.__file__))
+from robosoccer.agents.registry import POLICIES, make_policy
+missing = [name for name in (spec["striker"], spec["keeper"]) if name not in POLICIES]
+if missing:
+    print(json.dumps({"missing": missing, "package": package}))
+    sys.exit(0)
 from robosoccer.envs.penalty import PenaltyEnv
 from robosoccer.match import play_duel
 from robosoccer.rules.shots import shot_list
@@ -63,8 +71,6 @@ for i, seed in enumerate(seeds):
     outcomes.append(play_duel(env, striker, keeper, seed, options=options(i)).outcome)
     simulated += env.scene.time_s
 cpu_s = time.process_time() - started
-import os, robosoccer
-package = os.path.dirname(os.path.abspath(robosoccer.__file__))
 print(json.dumps({"cpu_s": cpu_s, "simulated_s": simulated, "outcomes": outcomes, "package": package}))
 """
 
@@ -142,20 +148,22 @@ def run(revision: str, duels: int, progress: Callable[[str], None] | None = None
             }
             say(f"{label}: {duels} duels with {revision}, then with this code")
             old, new = _play(old_root, spec), _play(None, spec)
-            rows.append(
-                {
-                    "pairing": label,
-                    "duels": duels,
-                    "old_duels_per_core_s": duels / old["cpu_s"],
-                    "new_duels_per_core_s": duels / new["cpu_s"],
-                    "old_simulated_s": old["simulated_s"],
-                    "new_simulated_s": new["simulated_s"],
-                    "old_outcomes": old["outcomes"],
-                    "new_outcomes": new["outcomes"],
-                }
-            )
-            rows[-1]["ratio"] = rows[-1]["new_duels_per_core_s"] / rows[-1]["old_duels_per_core_s"]
+            if "missing" in new:
+                raise RuntimeError(f"this code has no policy {', '.join(new['missing'])}")
+            rows.append(_row(label, duels, old, new))
     return {"against": revision, "duels_per_pairing": duels, "pairings": rows}
+
+
+def _row(label: str, duels: int, old: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
+    """A pairing's figures; REV's are None where REV lacks one of its policies (``missing_before``)."""
+    row: dict[str, Any] = {"pairing": label, "duels": duels, "missing_before": old.get("missing", [])}
+    for side, result in (("old", old), ("new", new)):
+        played = "missing" not in result
+        row[f"{side}_duels_per_core_s"] = duels / result["cpu_s"] if played else None
+        row[f"{side}_simulated_s"] = result["simulated_s"] if played else None
+        row[f"{side}_outcomes"] = result["outcomes"] if played else None
+    row["ratio"] = None if row["missing_before"] else row["new_duels_per_core_s"] / row["old_duels_per_core_s"]
+    return row
 
 
 def table(figures: dict[str, Any]) -> str:
@@ -165,6 +173,13 @@ def table(figures: dict[str, Any]) -> str:
         f"  {'pairing':<34} {'before':>8} {'now':>8} {'ratio':>7}  {'sim s before/now':>17}  target",
     ]
     for row in figures["pairings"]:
+        if row["ratio"] is None:  # REV has not got one of the policies: this code's figures alone
+            note = f"not in {figures['against']}: {', '.join(row['missing_before'])}"
+            lines.append(
+                f"  {row['pairing']:<34} {'-':>8} {row['new_duels_per_core_s']:>8.3f} {'-':>7}  "
+                f"{'-':>8}/{row['new_simulated_s']:<8.0f}  {note}"
+            )
+            continue
         target = TARGETS.get(row["pairing"])
         verdict = "" if target is None else f">= {target}: {'met' if row['ratio'] >= target else 'NOT met'}"
         lines.append(

@@ -168,6 +168,41 @@ def test_bench_against_a_commit_plays_the_same_duels_on_both_sides(monkeypatch):
     assert "against HEAD" in text and "drill v keeper_rules" in text and ">= 2.5" in text
 
 
+def test_bench_against_a_commit_without_a_policy_plays_it_on_this_side_alone(monkeypatch):
+    from robosoccer import bench_ab
+
+    one = [("striker_scripted v keeper_still", "striker_scripted", "keeper_still", {"action_mode": "skill"})]
+    monkeypatch.setattr(bench_ab, "pairings", lambda: one)
+    real_play = bench_ab._play
+
+    def play(root, spec):  # REV's side answers as a commit before keeper_still would
+        if root is not None:
+            return {"missing": ["keeper_still"], "package": str(root / "robosoccer")}
+        return real_play(root, spec)
+
+    monkeypatch.setattr(bench_ab, "_play", play)
+    row = bench_ab.run("HEAD", 1)["pairings"][0]
+    assert row["missing_before"] == ["keeper_still"] and row["ratio"] is None
+    assert row["old_duels_per_core_s"] is None and row["new_duels_per_core_s"] > 0
+    line = bench_ab.table({"against": "HEAD", "duels_per_pairing": 1, "pairings": [row]}).splitlines()[-1]
+    assert line.split()[:5] == ["striker_scripted", "v", "keeper_still", "-", f"{row['new_duels_per_core_s']:.3f}"]
+    assert line.endswith("not in HEAD: keeper_still")
+
+
+def test_the_bench_worker_names_the_policies_its_commit_lacks():
+    import json
+    import subprocess
+    import sys
+
+    from robosoccer import bench_ab
+
+    spec = {"striker": "striker_scripted", "keeper": "keeper_from_the_future", "env": {}, "max_cycles": 1}
+    done = subprocess.run(
+        [sys.executable, "-c", bench_ab.WORKER, json.dumps(spec)], capture_output=True, text=True, check=True
+    )
+    assert json.loads(done.stdout.strip().splitlines()[-1])["missing"] == ["keeper_from_the_future"]
+
+
 def test_bench_against_an_unknown_commit_is_one_line_and_exit_2(capsys):
     from robosoccer.cli import main
 
