@@ -23,14 +23,13 @@ import numpy as np
 
 from robosoccer.agents.keeper_learned import STAND_STILL, LearnedKeeper, rules_view
 from robosoccer.agents.keeper_rules import RulesKeeper
-from robosoccer.config import KeeperEvalConfig, KeeperRulesConfig, PenaltyEnvConfig, load_yaml, validate
-from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.config import KeeperEvalConfig, KeeperRulesConfig, load_yaml, validate
 from robosoccer.learning.keeper_state import MIRRORED
 from robosoccer.rules.shots import shot_list
 from robosoccer.sim.field import GOAL_LINE_X_M
 from robosoccer.train.drill import play_shot
 from robosoccer.train.fossel2010 import experiment_seeds
-from robosoccer.train.keeper_eval import keeper_figures, rows_of
+from robosoccer.train.keeper_eval import evaluation_env, keeper_figures, rows_of
 from robosoccer.train.runs import source_commit
 
 
@@ -99,12 +98,9 @@ def main(argv: list[str] | None = None) -> int:
     keeper.demonstrator = RulesKeeper(validate(KeeperRulesConfig, keeper.card["training"]["demonstrator"]))
     config = load_yaml(Path("configs/keeper_eval.yaml"), KeeperEvalConfig)
     seeds = experiment_seeds(config.seed)
-    env_values = config.env.model_dump(mode="json")
-    env_values["perception"]["mode"] = args.perception
-    env_config = validate(PenaltyEnvConfig, env_values)
-    env = PenaltyEnv(env_config, max_cycles=config.max_cycles)
+    env = evaluation_env(config, args.perception)
     rows, overruled = [], 0
-    for i, shot in enumerate(shot_list(seeds["eval_shots"], config.eval_shots, env_config.shots)):
+    for i, shot in enumerate(shot_list(seeds["eval_shots"], config.eval_shots, env.config.shots)):
         rows.append(play_shot(env, keeper, shot, i, seeds["eval_envs"]).row())
         overruled += bool(shot.on_target and keeper.overruled)
     env.close()

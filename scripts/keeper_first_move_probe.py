@@ -27,12 +27,12 @@ from typing import Any
 import numpy as np
 
 from robosoccer.agents.keeper_learned import LearnedKeeper
-from robosoccer.config import KeeperEvalConfig, PenaltyEnvConfig, validate
-from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.config import KeeperEvalConfig
 from robosoccer.rules.shots import shot_list
 from robosoccer.sim.field import GOAL_LINE_X_M
 from robosoccer.spec import KEEPER_ACTIONS
 from robosoccer.train.drill import play_shot
+from robosoccer.train.keeper_eval import evaluation_env
 from robosoccer.train.runs import source_commit
 
 SHOT_SEED, ENV_SEED = 2521, 2520  # configs/keeper_learned_demo2.yaml's training shots and env seeds
@@ -78,13 +78,10 @@ def play_part(args: tuple[str, int, tuple[str, ...], int, int]) -> list[dict[str
     policy, shots, moves, part, parts = args
     keeper = FirstMoveForced.load(policy)
     assert isinstance(keeper, FirstMoveForced)  # load builds its own class
-    values = KeeperEvalConfig().env.model_dump(mode="json")
-    values["perception"]["mode"] = "truth"
-    config = validate(PenaltyEnvConfig, values)
-    env = PenaltyEnv(config, max_cycles=240)
+    env = evaluation_env(KeeperEvalConfig(), "truth")  # its env, on the training list's shots
     rows = []
     try:
-        for i, shot in enumerate(shot_list(SHOT_SEED, shots, config.shots)):
+        for i, shot in enumerate(shot_list(SHOT_SEED, shots, env.config.shots)):
             if i % parts != part or not shot.on_target:
                 continue
             row: dict[str, Any] = {"shot": i}

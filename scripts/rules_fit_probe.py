@@ -18,14 +18,13 @@ import numpy as np
 
 from robosoccer.agents.keeper_learned import rules_view
 from robosoccer.agents.keeper_rules import RulesKeeper
-from robosoccer.config import KeeperEvalConfig, KeeperRulesConfig, PenaltyEnvConfig, load_yaml, validate
-from robosoccer.envs.penalty import PenaltyEnv
+from robosoccer.config import KeeperEvalConfig, KeeperRulesConfig, load_yaml, validate
 from robosoccer.learning.ball_fit import BallFit
 from robosoccer.rules.shots import shot_list
 from robosoccer.sim.field import GOAL_LINE_X_M
 from robosoccer.train.drill import play_shot
 from robosoccer.train.fossel2010 import experiment_seeds
-from robosoccer.train.keeper_eval import keeper_figures, rows_of
+from robosoccer.train.keeper_eval import evaluation_env, keeper_figures, rows_of
 from robosoccer.train.runs import source_commit
 
 
@@ -61,12 +60,9 @@ def main(argv: list[str] | None = None) -> int:
     rules = validate(KeeperRulesConfig, thresholds)
     config = load_yaml(Path("configs/keeper_eval.yaml"), KeeperEvalConfig)
     seeds = experiment_seeds(config.seed)
-    env_values = config.env.model_dump(mode="json")
-    env_values["perception"]["mode"] = args.perception
-    env_config = validate(PenaltyEnvConfig, env_values)
-    env = PenaltyEnv(env_config, max_cycles=config.max_cycles)
+    env = evaluation_env(config, args.perception)
     keeper = FittedRules(rules, BallFit(args.window, args.speed_window, args.weights))
-    shots = shot_list(seeds["eval_shots"], config.eval_shots, env_config.shots, first=0)
+    shots = shot_list(seeds["eval_shots"], config.eval_shots, env.config.shots, first=0)
     rows = [play_shot(env, keeper, shot, i, seeds["eval_envs"]).row() for i, shot in enumerate(shots)]
     env.close()
     figures = keeper_figures(rows, rows_of(args.evaluation, args.perception, "keeper_rules"))

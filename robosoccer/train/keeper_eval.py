@@ -17,7 +17,7 @@ import json
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from robosoccer.config import KeeperEvalConfig, validate
 from robosoccer.files import write_atomically
@@ -25,6 +25,9 @@ from robosoccer.train.fossel2010 import experiment_seeds
 from robosoccer.train.pool import WorkerPool
 from robosoccer.train.runs import claim_experiment_dir, one_run_at_a_time, read_timings, timed_invocation
 from robosoccer.train.stats import mcnemar_exact_p, wilson_interval
+
+if TYPE_CHECKING:
+    from robosoccer.envs.penalty import PenaltyEnv
 
 LOADERS = {  # a learned keeper read from a policy file: (module, class)
     "keeper_learned": ("robosoccer.agents.keeper_learned", "LearnedKeeper"),
@@ -40,12 +43,26 @@ class Job:
     units: int
 
 
+def env_values(config: KeeperEvalConfig, perception: str) -> dict[str, Any]:
+    """The evaluation env's settings under ``perception``, as JSON values."""
+    values = config.env.model_dump(mode="json")
+    values["perception"]["mode"] = perception
+    return values
+
+
+def evaluation_env(config: KeeperEvalConfig, perception: str) -> PenaltyEnv:
+    """A ``PenaltyEnv`` that plays the evaluation shots under ``perception`` (for probes beside the jobs)."""
+    from robosoccer.config import PenaltyEnvConfig
+    from robosoccer.envs.penalty import PenaltyEnv
+
+    return PenaltyEnv(validate(PenaltyEnvConfig, env_values(config, perception)), max_cycles=config.max_cycles)
+
+
 def plan(config: KeeperEvalConfig, out: Path) -> list[Job]:
     seeds = experiment_seeds(config.seed)
     jobs = []
     for perception in config.perceptions:
-        env = config.env.model_dump(mode="json")
-        env["perception"]["mode"] = perception
+        env = env_values(config, perception)
         for first in range(0, config.eval_shots, config.eval_chunk):  # keepers side by side: a stopped run
             count = min(config.eval_chunk, config.eval_shots - first)  # leaves them paired on its chunks
             for keeper in config.keepers:
