@@ -72,12 +72,7 @@ class FallbackKeeper(LearnedKeeper):
             return shown  # a skill the table does not have: the demonstrator's
         if self._held == state and base == STAND_STILL:
             return STAND_STILL
-        if self.discretiser.unsided(state):
-            mine = self._either_side(state, mask)
-        else:
-            allowed = np.flatnonzero(mask)
-            tried = allowed[(self.table.visits[state][allowed] > 0) | (allowed == STAND_STILL)]
-            mine = int(tried[np.argmax(self.table.q[state][tried])])
+        mine = self.greedy(state, mask)
         action = mine if mine != base and self._sure(state, mine, base) else base
         self.overruled += action != base
         self._held = state if action == STAND_STILL else None

@@ -5,11 +5,11 @@ of them an evaluation shot) several times each: as it is, and with its first dec
 point (the ball tracked and coming) replaced by each of stand_still, the dive and the strafe to the side
 of the impact, and the dive to the other side; the table plays on after it. One more way of playing,
 ``stay_down``, is the table as it is but for getting up: lying, it stays down (no stand_up, no roll)
-until the shot ends. The shots where a forced
-move keeps out what the table lets in are what any policy choosing that move could gain; the best of
-the five per shot is a per-shot oracle over first moves. A binned policy (per bucket of |impact offset|
-and speed, the move with the most saves on half the shots, tried on the other half) says how much of
-that gain the features at the decision can carry to shots they were not picked on.
+until the shot ends. The shots where a forced move keeps out what the table lets in are what any
+policy choosing that move could gain; the best of the ways played, per shot, is a per-shot oracle. A
+binned policy (per bucket of |impact offset| and speed, the move with the most saves on half the
+shots, tried on the other half) says how much of that gain the features at the decision can carry to
+shots they were not picked on.
 
 Run: .venv/bin/python scripts/keeper_first_move_probe.py --shots 800 --workers 2
      .venv/bin/python scripts/keeper_first_move_probe.py --shots 800 --workers 2 --moves table,stay_down

@@ -138,17 +138,23 @@ class LearnedKeeper:
             action = STAND_STILL
         elif self.learning and self.rng.random() < self.epsilon():
             action = int(self.rng.choice(allowed))
-        elif self.discretiser.unsided(state):
-            action = self._either_side(state, mask)
         else:
-            if not self.learning:  # played, only what it has tried (stand_still always)
-                tried = allowed[(self.table.visits[state][allowed] > 0) | (allowed == STAND_STILL)]
-                allowed = tried if tried.size else allowed
-            action = int(allowed[np.argmax(values[allowed])])  # ties: the first, stand_still
+            action = self.greedy(state, mask)
         self._episode.append((state, action, mask))
         self._held = state if action == STAND_STILL else None
         self._last = {"state": list(state), "mirrored": mirrored, "q_values": [float(v) for v in values]}
         return int(MIRRORED[action]) if mirrored else action
+
+    def greedy(self, state: tuple[int, ...], mask: np.ndarray) -> int:
+        """The table's choice in ``state`` (its frame) among the ``mask``'s skills, without exploring: in a
+        state without a side a coin between a skill and its mirror; played, only what it has tried."""
+        if self.discretiser.unsided(state):
+            return self._either_side(state, mask)
+        allowed = np.flatnonzero(mask)
+        if not self.learning:  # played, only what it has tried (stand_still always)
+            tried = allowed[(self.table.visits[state][allowed] > 0) | (allowed == STAND_STILL)]
+            allowed = tried if tried.size else allowed
+        return int(allowed[np.argmax(self.table.values(state)[allowed])])  # ties: the first, stand_still
 
     def _either_side(self, state: tuple[int, ...], mask: np.ndarray) -> int:
         """Greedy in a state that has no side (no impact point, standing): a skill and its mirror are one
